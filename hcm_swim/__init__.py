@@ -1,0 +1,29 @@
+"""hcm-swim: MuJoCo simulator of bistable hair-clip-mechanism (HCM) swimming robots.
+
+Public API (see README.md):
+  load_scenario, MechanismScenario, ScenarioError   -- scenarios (TOML + --set overrides)
+  theory, TheoryResult, design_map                  -- the paper's Eq. 1-3
+  RibbonGeometry, Material, MATERIALS               -- the flat ribbon and its sheet
+  build_clip, Resolution, ClipOptions, ClipModel    -- the MuJoCo model (MjSpec)
+  assemble, AssemblySettings, AssembledState        -- closing the clip, cached stable states
+  run_mechanism, run_mechanism_scenario, MechanismResult, SnapSettings
+"""
+
+from hcm_swim.api import run_mechanism_scenario, scenario_theory
+from hcm_swim.assembly import AssembledState, AssemblySettings, assemble
+from hcm_swim.clip_model import ClipModel, ClipOptions, Resolution, build_clip
+from hcm_swim.geometry import RectangularSection, RibbonGeometry
+from hcm_swim.materials import MATERIALS, Material, material_by_name
+from hcm_swim.mechanism import MechanismResult, SnapSettings, run_mechanism
+from hcm_swim.scenario import MechanismScenario, ScenarioError, load_scenario
+from hcm_swim.stepping import SimulationDiverged
+from hcm_swim.theory import DesignMap, TheoryResult, design_map, theory
+
+__all__ = [
+    "AssembledState", "AssemblySettings", "ClipModel", "ClipOptions", "DesignMap", "MATERIALS",
+    "Material", "MechanismResult", "MechanismScenario", "RectangularSection", "Resolution",
+    "RibbonGeometry", "ScenarioError", "SimulationDiverged", "SnapSettings", "TheoryResult",
+    "assemble", "build_clip", "design_map", "load_scenario", "material_by_name", "run_mechanism",
+    "run_mechanism_scenario", "scenario_theory", "theory",
+]
+__version__ = "0.1.0"

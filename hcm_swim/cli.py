@@ -1,0 +1,100 @@
+"""Command line: a thin layer over the Python API (argparse; no physics here)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+import mujoco
+
+from hcm_swim.api import run_mechanism_scenario, scenario_theory
+from hcm_swim.scenario import MechanismScenario, ScenarioError, load_scenario
+from hcm_swim.stepping import SimulationDiverged
+
+# Values the paper quotes, for the side-by-side table (hcm-paper.md, Eq. 1 and 3, Fig. 1F).
+PAPER = {
+    "hcm_pneumatic_body": {"psi_l_deg": 39.0, "snap_time_theory_s": 0.068},
+    "hcm_servo_body": {"psi_l_deg": 34.0, "snap_time_theory_s": 0.034},
+    "snap_plastic": {"snap_time_s": 0.040, "peak_tip_speed_deg_s": 4e3, "snap_time_theory_s": 0.067},
+    "snap_steel": {"snap_time_s": 0.016, "peak_tip_speed_deg_s": 14e3, "snap_time_theory_s": 0.024},
+}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = _parser()
+    args = parser.parse_args(argv)
+    try:
+        scenario = load_scenario(args.scenario, args.overrides)
+        return args.func(scenario, args)
+    except (ScenarioError, SimulationDiverged, RuntimeError) as err:
+        print(f"hcm-swim: error: {err}", file=sys.stderr)
+        return 2
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="hcm-swim", description=__doc__)
+    sub = parser.add_subparsers(required=True, metavar="COMMAND")
+    for name, func, help_text in (
+        ("theory", _theory, "closed-form predictions (paper Eq. 1-3) for a scenario's ribbon"),
+        ("mechanism", _mechanism, "assemble, settle and snap the clip; theory and simulation side by side"),
+    ):
+        p = sub.add_parser(name, help=help_text, description=help_text)
+        p.add_argument("scenario", help="scenario TOML path, or a shipped name such as hcm_pneumatic_body")
+        p.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                       help="override a scenario field (repeatable), e.g. --set sim.elements=60")
+        p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+        if name == "mechanism":
+            p.add_argument("--no-cache", action="store_true", help="re-assemble instead of using the cache")
+        p.set_defaults(func=func)
+    return parser
+
+
+def _theory(scenario: MechanismScenario, args) -> int:
+    result = scenario_theory(scenario).as_dict()
+    if args.json:
+        print(json.dumps({"scenario": scenario.name, **result}, indent=2))
+        return 0
+    print(f"theory for {scenario.name}")
+    for key, value in result.items():
+        print(f"  {key:30s} {_fmt(value)}")
+    return 0
+
+
+def _mechanism(scenario: MechanismScenario, args) -> int:
+    result = run_mechanism_scenario(scenario, use_cache=not args.no_cache)
+    summary = result.summary()
+    paper = PAPER.get(scenario.name, {})
+    if args.json:
+        print(json.dumps({"scenario": scenario.name, **summary, "paper": paper,
+                          "mujoco_version": mujoco.__version__, "settings": scenario.raw}, indent=2))
+        return 0
+    rows = [
+        ("psi_l [deg]", summary["psi_l_theory_deg"], summary["psi_l_deg"], paper.get("psi_l_deg")),
+        ("psi_l mirror [deg]", -summary["psi_l_theory_deg"], summary["psi_l_mirror_deg"], None),
+        ("snap time [s]", summary["snap_time_theory_s"], summary["snap_time_s"], paper.get("snap_time_s")),
+        ("peak tip speed [deg/s]", None, summary["peak_tip_speed_deg_s"], paper.get("peak_tip_speed_deg_s")),
+        ("U_barr [J]", summary["u_barr_theory_j"], summary["u_barr_j"], None),
+        ("U_barr L1/EI [-]", summary["u_barr_dimensionless_theory"], summary["u_barr_dimensionless"], None),
+    ]
+    print(f"mechanism {scenario.name}: bistable = {summary['bistable']}  "
+          f"(closing angle {summary['closing_angle_deg']:.2f} deg, wall {summary['wall_time_s']:.1f} s)")
+    print(f"  {'':24s} {'theory':>12s} {'simulation':>12s} {'paper':>12s}")
+    for label, th, sim, pap in rows:
+        print(f"  {label:24s} {_fmt(th):>12s} {_fmt(sim):>12s} {_fmt(pap):>12s}")
+    return 0
+
+
+def _fmt(value) -> str:
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "-"
+    if isinstance(value, bool):
+        return str(value)
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    return str(value)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

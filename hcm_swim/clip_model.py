@@ -1,0 +1,311 @@
+"""Builds the HCM ribbon as a MuJoCo model (MjSpec); never steps.
+
+The ribbon is two 1D ``flexcomp`` discrete elastic rods with a box section, one per half, from the
+core centre to a tip, both clamped (``<pin id="0 1"/>``) to the ``core`` body. Their flat, kinked
+polylines are the stress-free reference (``qpos0``): all prestress comes from assembly, which
+closes the rivet joint between the two tips (see ``assembly.py``).
+
+Rivet joint (``tip_joint = "rivet"``, default). A rivet through the two overlapping tips holds the
+sheets face to face and lets them turn about the rivet axis (the common sheet normal) only. Each
+tip's last edge is clamped to its own rivet body: ``rivet_pos`` (free joint) and ``rivet_neg``, its
+child, joined by a hinge about the sheet normal (``rivet_hinge``) and three slides whose joint
+equalities (``rivet_x/y/z``) are driven from the flat offset to zero during assembly. The flexcomp
+cannot attach one rod to two bodies, so the tip vertices of the expanded raw flex are re-assigned
+to the rivet bodies in the spec.
+
+Ball joint (``tip_joint = "ball"``): a ``connect`` equality between the two tip vertices, which
+transmits no moment. It is cheaper (about 3x per step) and gives a smaller psi_l (measured in
+docs/mechanism.md); it is kept to show how much the joint model matters.
+
+The ``core`` body turns about the core's axis (z) on the hinge ``core_rotation``, held by the joint
+equality ``core_drive`` (a servo horn turning the core; at zero it is the theory's clamp at the core
+centre). Turning the core alone only rotates the free clip rigidly, so the snap trigger pushes the
+core end: the ``pusher`` body slides along y (``push``, held by the joint equality ``push_drive``)
+and the ``connect`` equalities ``core_end_pos`` / ``core_end_neg`` (inactive until the trigger turns
+them on) pin the two kink vertices, the ends of the core, to it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import xml.etree.ElementTree as ET
+from typing import Literal
+
+import mujoco
+import numpy as np
+
+from hcm_swim.geometry import RectangularSection, RibbonGeometry
+from hcm_swim.materials import Material
+
+HALVES = (("arm_pos", 1), ("arm_neg", -1))  # flexcomp name, side (sign of z)
+
+
+@dataclasses.dataclass(frozen=True)
+class Resolution:
+    """Discretisation and solver settings.
+
+    Attributes:
+      elements: rod elements over the whole ribbon (2l), split evenly between the halves.
+      timestep_s: MuJoCo timestep [s] (``discrete`` integrator, the only one that integrates 1D
+        flex elasticity implicitly).
+      solver_iterations: Newton iterations per step.
+      solver_tolerance: Newton tolerance.
+    """
+
+    elements: int = 40
+    timestep_s: float = 1e-3
+    solver_iterations: int = 100
+    solver_tolerance: float = 1e-8
+
+    def __post_init__(self) -> None:
+        if self.elements < 12 or self.elements % 2:
+            raise ValueError(f"sim.elements must be an even number >= 12, got {self.elements}")
+        if not 0 < self.timestep_s <= 0.01:
+            raise ValueError(f"sim.timestep_s must be in (0, 0.01] s, got {self.timestep_s}")
+        if self.solver_iterations < 1:
+            raise ValueError(f"sim.solver_iterations must be >= 1, got {self.solver_iterations}")
+        if not self.solver_tolerance > 0:
+            raise ValueError(f"sim.solver_tolerance must be > 0, got {self.solver_tolerance}")
+
+
+@dataclasses.dataclass(frozen=True)
+class ClipOptions:
+    """Modelling choices of the clip.
+
+    Attributes:
+      tip_joint: "rivet" (hinge about the sheet normal) or "ball" (connect equality).
+      rivet_mass_kg: mass of the rivet (split between the two rivet bodies) [kg]. A 2-3 mm
+        aluminium or steel tubular rivet weighs 0.05-0.2 g.
+      rivet_inertia_kg_m2: rotational inertia of each rivet body [kg m^2]. A real rivet has
+        ~1e-10; the clamped rod edges make such a body numerically stiff, so 1e-7 (still < 5 % of
+        an arm's rotational inertia about its tip) is the floor the Newton solver handles
+        (docs/mechanism.md gives the sensitivity).
+      gravity: apply gravity (off for the in-air mechanism tests, where the paper's clips are
+        held and the ribbon's sag is not part of the comparison).
+    """
+
+    tip_joint: Literal["rivet", "ball"] = "rivet"
+    rivet_mass_kg: float = 1e-4
+    rivet_inertia_kg_m2: float = 1e-6
+    gravity: bool = False
+
+    def __post_init__(self) -> None:
+        if self.tip_joint not in ("rivet", "ball"):
+            raise ValueError(f"clip.tip_joint must be 'rivet' or 'ball', got {self.tip_joint!r}")
+        if self.rivet_mass_kg <= 0:
+            raise ValueError(f"clip.rivet_mass_kg must be > 0, got {self.rivet_mass_kg}")
+        if self.rivet_inertia_kg_m2 <= 0:
+            raise ValueError(f"clip.rivet_inertia_kg_m2 must be > 0, got {self.rivet_inertia_kg_m2}")
+
+
+@dataclasses.dataclass
+class ClipModel:
+    """A compiled clip model and what code needs to address it by name."""
+
+    spec: mujoco.MjSpec
+    model: mujoco.MjModel
+    geometry: RibbonGeometry
+    material: Material
+    resolution: Resolution
+    options: ClipOptions
+    flat_polylines: dict[str, np.ndarray]
+    closing_offset: np.ndarray  # rivet_neg slides that close the clip [m], or connect anchor
+    rayleigh_damping_s: float
+
+    def tip_tangents(self, data: mujoco.MjData) -> dict[str, np.ndarray]:
+        """Unit tangent of each half's last (tip) edge, world frame."""
+        out = {}
+        for name, _ in HALVES:
+            x = self.vertices(data, name)
+            e = x[-1] - x[-2]
+            out[name] = e / np.linalg.norm(e)
+        return out
+
+    def tip_angles_deg(self, data: mujoco.MjData) -> dict[str, float]:
+        """psi_l of each half: angle of the tip tangent out of the flat ribbon's plane (x-z) [deg]."""
+        return {k: math.degrees(math.asin(float(np.clip(t[1], -1, 1))))
+                for k, t in self.tip_tangents(data).items()}
+
+    def vertices(self, data: mujoco.MjData, half: str) -> np.ndarray:
+        f = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_FLEX, half)
+        adr, num = self.model.flex_vertadr[f], self.model.flex_vertnum[f]
+        return data.flexvert_xpos[adr:adr + num].copy()
+
+    def set_closing(self, fraction: float) -> None:
+        """Sets the rivet (or connect) target to a fraction of the way from flat (0) to closed (1)."""
+        m = self.model
+        if self.options.tip_joint == "rivet":
+            for k, axis in enumerate("xyz"):
+                m.eq_data[m.equality(f"rivet_{axis}").id, 0] = self.closing_offset[k] * fraction
+        else:
+            m.eq_data[m.equality("rivet").id, 3:6] = self.closing_offset * (1.0 - fraction)
+
+    @property
+    def kink_bodies(self) -> tuple[str, str]:
+        """Names of the vertex bodies at the two kinks (the ends of the core segment)."""
+        core_n, _ = split_elements(self.geometry, self.resolution.elements)
+        return tuple(f"{name}_{core_n}" for name, _ in HALVES)
+
+    def set_push(self, displacement_m: float) -> None:
+        """Target of the core-end pusher along y [m]."""
+        self.model.eq_data[self.model.equality("push_drive").id, 0] = displacement_m
+
+    def set_core_rotation(self, angle_rad: float) -> None:
+        """Target of the core drive (rotation of the core about z) [rad]."""
+        self.model.eq_data[self.model.equality("core_drive").id, 0] = angle_rad
+
+
+def split_elements(geometry: RibbonGeometry, elements: int) -> tuple[int, int]:
+    """Elements of one half in the core (>= 2) and the arm (>= 3), proportional to length."""
+    per_half = elements // 2
+    core = max(2, round(per_half * geometry.core_half_length_m / geometry.half_length_m))
+    arm = per_half - core
+    if arm < 3:
+        raise ValueError(f"sim.elements={elements} leaves fewer than 3 arm elements per half")
+    return core, arm
+
+
+def first_bending_frequency_rad_s(geometry: RibbonGeometry, material: Material) -> float:
+    """omega_1 of one half as a clamped-free strip, 1.8751^2 sqrt(EI / (rho A l^4)) [rad/s]."""
+    section = RectangularSection(geometry.width_m, geometry.thickness_m)
+    ei = material.young_pa * section.weak_inertia_m4
+    rho_a = material.density_kg_m3 * section.area_m2
+    return 1.8751**2 * math.sqrt(ei / (rho_a * geometry.half_length_m**4))
+
+
+def build_clip(geometry: RibbonGeometry, material: Material,
+               resolution: Resolution = Resolution(), options: ClipOptions = ClipOptions()) -> ClipModel:
+    """Builds and compiles the flat (unassembled) clip; assembly.assemble() closes it."""
+    if not geometry.is_closable:
+        raise ValueError(
+            f"closing angle asin(1/gamma_s) + theta = {math.degrees(geometry.closing_angle_rad):.2f} deg "
+            "<= 0: the tips meet without prestress, so there is no clip to build (theory reports it "
+            "as not bistable)")
+    core_n, arm_n = split_elements(geometry, resolution.elements)
+    polylines = {name: geometry.half_polyline(side, core_n, arm_n) for name, side in HALVES}
+    # Material damping: Rayleigh stiffness-proportional coefficient beta = eta / omega, which gives
+    # the loss factor eta at the first bending mode omega_1 (loss factor = 2 zeta = beta omega).
+    beta = material.loss_factor / first_bending_frequency_rad_s(geometry, material)
+    root = _clip_mjcf(geometry, material, resolution, options, polylines, beta)
+    spec = mujoco.MjSpec.from_string(ET.tostring(root, encoding="unicode"))
+    _lump_masses(spec, geometry, material, polylines, options)
+    tip_pos, tip_neg = polylines["arm_pos"][-1], polylines["arm_neg"][-1]
+    if options.tip_joint == "rivet":
+        _attach_tips_to_rivets(spec, polylines)
+        closing = tip_pos - tip_neg  # slides of rivet_neg (in rivet_pos's frame) that close the gap
+    else:
+        closing = tip_neg - tip_pos  # connect anchor on body2 at the flat pose
+    model = spec.compile()
+    clip = ClipModel(spec, model, geometry, material, resolution, options, polylines, closing, beta)
+    clip.set_closing(0.0)
+    return clip
+
+
+def _fmt(values) -> str:
+    # Full precision: rounding the kinked reference polyline leaves spurious curvature (field notes).
+    return " ".join(f"{float(v):.17g}" for v in np.ravel(values))
+
+
+def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.Element:
+    dt = resolution.timestep_s
+    root = ET.Element("mujoco", model="hcm_clip")
+    ET.SubElement(root, "compiler", angle="radian")
+    option = ET.SubElement(root, "option", timestep=_fmt([dt]), integrator="discrete", solver="Newton",
+                           iterations=str(resolution.solver_iterations),
+                           tolerance=_fmt([resolution.solver_tolerance]),
+                           gravity="0 0 -9.81" if options.gravity else "0 0 0")
+    ET.SubElement(option, "flag", contact="disable")  # nothing in the clip scene can touch
+    world = ET.SubElement(root, "worldbody")
+    ET.SubElement(world, "light", name="top", pos="0.05 -0.3 0.3", dir="0 1 -1")
+    core = ET.SubElement(world, "body", name="core")
+    ET.SubElement(core, "joint", name="core_rotation", type="hinge", axis="0 0 1")
+    # The core is held by a stiff drive (a servo horn and its holder): its inertia only has to be
+    # large enough for the solver; 1e-7 kg m^2 made the clamped rods diverge at the first step.
+    ET.SubElement(core, "inertial", pos="0 0 0", mass="0.05", diaginertia="1e-4 1e-4 1e-4")
+    pusher = ET.SubElement(world, "body", name="pusher")
+    ET.SubElement(pusher, "joint", name="push", type="slide", axis="0 1 0")
+    ET.SubElement(pusher, "inertial", pos="0 0 0", mass="0.05", diaginertia="1e-4 1e-4 1e-4")
+    section = RectangularSection(geometry.width_m, geometry.thickness_m)
+    for name, _side in HALVES:
+        pts = polylines[name]
+        n = len(pts)
+        fc = ET.SubElement(core, "flexcomp", name=name, type="direct", dim="1", point=_fmt(pts),
+                           element=" ".join(f"{i} {i + 1}" for i in range(n - 1)),
+                           mass=_fmt([material.density_kg_m3 * section.area_m2 * geometry.half_length_m]),
+                           rgba="0.9 0.45 0.55 1")
+        # Inextensible edges; stiff soft constraint (the default solref let the rod stretch ~4 %).
+        ET.SubElement(fc, "edge", equality="true", solref=_fmt([2 * dt, 1]),
+                      solimp="0.99 0.999 0.001")
+        # sectionsize is (thin, wide) half sizes: the wide side stays in the ribbon's x-z plane.
+        ET.SubElement(fc, "elasticity", young=_fmt([material.young_pa]), poisson=_fmt([material.poisson]),
+                      damping=_fmt([beta]), section="box",
+                      sectionsize=_fmt([geometry.thickness_m / 2, geometry.width_m / 2]))
+        ET.SubElement(fc, "contact", contype="0", conaffinity="0")
+        pins = [0, 1] + ([n - 2, n - 1] if options.tip_joint == "rivet" else [])
+        ET.SubElement(fc, "pin", id=" ".join(map(str, pins)))
+    equality = ET.SubElement(root, "equality")
+    ET.SubElement(equality, "joint", name="core_drive", joint1="core_rotation",
+                  solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
+    ET.SubElement(equality, "joint", name="push_drive", joint1="push",
+                  solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
+    core_n = _core_elements(polylines)
+    for name, _side in HALVES:
+        ET.SubElement(equality, "connect", name=f"core_end_{name[4:]}", body1=f"{name}_{core_n}",
+                      body2="pusher", anchor="0 0 0", active="false", solref=_fmt([2 * dt, 1]),
+                      solimp="0.9999 0.9999 0.001")
+    tip_pos, tip_neg = polylines["arm_pos"][-1], polylines["arm_neg"][-1]
+    if options.tip_joint == "rivet":
+        m_r, i_r = options.rivet_mass_kg / 2, options.rivet_inertia_kg_m2
+        rp = ET.SubElement(world, "body", name="rivet_pos", pos=_fmt(tip_pos))
+        ET.SubElement(rp, "freejoint", name="rivet_pos")
+        ET.SubElement(rp, "inertial", pos="0 0 0", mass=_fmt([m_r]), diaginertia=_fmt([i_r] * 3))
+        rn = ET.SubElement(rp, "body", name="rivet_neg", pos=_fmt(tip_neg - tip_pos))
+        for axis, vec in zip("xyz", ("1 0 0", "0 1 0", "0 0 1")):
+            ET.SubElement(rn, "joint", name=f"rivet_{axis}", type="slide", axis=vec)
+        ET.SubElement(rn, "joint", name="rivet_hinge", type="hinge", axis="0 1 0")
+        ET.SubElement(rn, "inertial", pos="0 0 0", mass=_fmt([m_r]), diaginertia=_fmt([i_r] * 3))
+        for axis in "xyz":
+            ET.SubElement(equality, "joint", name=f"rivet_{axis}", joint1=f"rivet_{axis}",
+                          solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
+    else:
+        n = len(polylines["arm_pos"])
+        ET.SubElement(equality, "connect", name="rivet", body1=f"arm_pos_{n - 1}", body2=f"arm_neg_{n - 1}",
+                      anchor="0 0 0", solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
+    return root
+
+
+def _core_elements(polylines) -> int:
+    """Index of the kink vertex: the first vertex off the z axis, minus one."""
+    pts = polylines["arm_pos"]
+    return int(np.flatnonzero(np.abs(pts[:, 0]) > 0)[0]) - 1
+
+
+def _lump_masses(spec, geometry, material, polylines, options) -> None:
+    """Gives each vertex body the ribbon mass of half its adjacent edges (flexcomp spreads the mass
+    evenly over points, which is wrong for the unequal core and arm elements)."""
+    rho_a = material.density_kg_m3 * geometry.width_m * geometry.thickness_m
+    for name, _ in HALVES:
+        pts = polylines[name]
+        edge = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+        lumped = rho_a * 0.5 * (np.r_[0.0, edge] + np.r_[edge, 0.0])
+        for i, mass in enumerate(lumped):
+            body = spec.body(f"{name}_{i}")
+            if body is not None:
+                body.mass = float(mass)
+                body.inertia = [1e-12] * 3  # point mass (slide joints only)
+        if options.tip_joint == "rivet":
+            rivet = spec.body("rivet_pos" if name == "arm_pos" else "rivet_neg")
+            rivet.mass = rivet.mass + float(lumped[-2:].sum())
+
+
+def _attach_tips_to_rivets(spec, polylines) -> None:
+    """Moves each half's two pinned tip vertices from the core body to its rivet body."""
+    for flex, name, rivet in zip(spec.flexes, ("arm_pos", "arm_neg"), ("rivet_pos", "rivet_neg")):
+        assert flex.name == name
+        bodies, verts = list(flex.vertbody), np.array(flex.vert).reshape(-1, 3)
+        tip = polylines[name][-1]
+        for k in (len(bodies) - 2, len(bodies) - 1):
+            bodies[k] = rivet
+            verts[k] = polylines[name][k] - tip  # rivet frames are world-aligned at the tip
+        flex.vertbody, flex.vert = bodies, verts.ravel().tolist()

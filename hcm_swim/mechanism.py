@@ -1,0 +1,181 @@
+"""The mechanism experiment: assemble, settle, snap by turning the core, measure.
+
+The snap is triggered the way the paper describes it, by a point displacement at the core end:
+with the core centre held (the theory's clamp), the two ends of the core segment (the kinks) are
+pinned to a pusher that moves out of plane at a constant, slow speed, towards the side opposite
+the clip's bulge (Fig. 1F loads the clip over ~5 s; |psi_l| first grows, then the clip snaps).
+Turning the core about its own axis is not a trigger for a free clip: it only rotates it rigidly.
+When the tip angle has changed sign and the clip has settled, the pusher returns to zero and is
+released; a bistable clip stays in its new state. Along the quasi-static ramp the stored elastic energy rises to a maximum just
+before the snap; the energy barrier is that maximum minus the assembled state's energy (the
+paper's definition: the difference between the maximum and minimum strain energy during a snap).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+
+import mujoco
+import numpy as np
+
+from hcm_swim import metrics, stepping
+from hcm_swim.assembly import AssembledState, AssemblySettings, assemble
+from hcm_swim.clip_model import ClipModel, ClipOptions, Resolution, build_clip
+from hcm_swim.geometry import RibbonGeometry
+from hcm_swim.materials import Material
+from hcm_swim.theory import TheoryResult, theory
+
+
+@dataclasses.dataclass(frozen=True)
+class SnapSettings:
+    """The core-rotation trigger.
+
+    Attributes:
+      push_speed_m_s: speed of the core-end pusher [m/s]; slow against the snap.
+      max_push_m: give up (no snap) beyond this push [m].
+      settle_time_s: simulated time after the snap before the core is turned back [s].
+      release_time_s: time to turn the core back to zero, then hold [s].
+    """
+
+    push_speed_m_s: float = 0.005
+    max_push_m: float = 0.015
+    settle_time_s: float = 0.25
+    release_time_s: float = 0.5
+
+    def __post_init__(self) -> None:
+        for field in ("push_speed_m_s", "max_push_m", "settle_time_s", "release_time_s"):
+            if not getattr(self, field) > 0:
+                raise ValueError(f"snap.{field} must be > 0, got {getattr(self, field)}")
+
+
+@dataclasses.dataclass
+class MechanismResult:
+    """Theory and simulation side by side, plus the recorded snap."""
+
+    theory: TheoryResult
+    bistable: bool
+    psi_l_deg: float
+    psi_l_mirror_deg: float
+    energy_assembled_j: float
+    energy_mirror_j: float
+    snap: metrics.SnapMeasure | None
+    u_barr_j: float
+    critical_push_m: float
+    wall_time_s: float
+    time_s: np.ndarray = dataclasses.field(repr=False, default_factory=lambda: np.zeros(0))
+    psi_deg: np.ndarray = dataclasses.field(repr=False, default_factory=lambda: np.zeros(0))
+    push_m: np.ndarray = dataclasses.field(repr=False, default_factory=lambda: np.zeros(0))
+    energy_j: np.ndarray = dataclasses.field(repr=False, default_factory=lambda: np.zeros(0))
+
+    def summary(self) -> dict[str, float | bool | None]:
+        """The JSON-able figures (``hcm-swim mechanism --json``)."""
+        th = self.theory
+        snap = self.snap
+        ok = snap is not None and snap.snapped
+        ei = th.weak_bending_stiffness_n_m2
+        return {
+            "bistable": self.bistable,
+            "psi_l_deg": self.psi_l_deg,
+            "psi_l_theory_deg": th.psi_l_deg,
+            "psi_l_mirror_deg": self.psi_l_mirror_deg,
+            "energy_assembled_j": self.energy_assembled_j,
+            "energy_mirror_j": self.energy_mirror_j,
+            "snap_time_s": snap.snap_time_s if ok else None,
+            "snap_time_theory_s": th.snap_time_scale_s,
+            "peak_tip_speed_deg_s": snap.peak_speed_deg_s if ok else None,
+            "critical_push_mm": self.critical_push_m * 1e3 if ok else None,
+            "u_barr_j": self.u_barr_j if ok else None,
+            "u_barr_theory_j": th.u_barr_j,
+            "u_barr_dimensionless": (self.u_barr_j * self._l1 / ei) if ok else None,
+            "u_barr_dimensionless_theory": th.u_barr_dimensionless,
+            "closing_angle_deg": th.closing_angle_deg,
+            "wall_time_s": self.wall_time_s,
+        }
+
+    _l1: float = dataclasses.field(default=0.0, repr=False)
+
+
+def run_mechanism(geometry: RibbonGeometry, material: Material, resolution: Resolution = Resolution(),
+                  options: ClipOptions = ClipOptions(), assembly: AssemblySettings = AssemblySettings(),
+                  snap: SnapSettings = SnapSettings(), use_cache: bool = True) -> MechanismResult:
+    """Assembles (or loads) the clip, snaps it by turning the core, and measures it."""
+    t_wall = time.perf_counter()
+    th = theory(geometry, material)
+    if not geometry.is_closable:
+        return MechanismResult(th, False, 0.0, 0.0, 0.0, 0.0, None, float("nan"), float("nan"),
+                               time.perf_counter() - t_wall, _l1=geometry.core_half_length_m)
+    clip = build_clip(geometry, material, resolution, options)
+    pos, neg = assemble(clip, assembly, use_cache=use_cache)
+    record = _snap(clip, pos, snap)
+    measure = metrics.measure_snap(record["t"], record["psi"])
+    bistable = bool(abs(_psi(pos)) > 1.0 and np.sign(_psi(pos)) == -np.sign(_psi(neg))
+                    and measure.snapped and np.sign(record["psi_released"]) == -np.sign(_psi(pos)))
+    u_barr, beta_crit = float("nan"), float("nan")
+    if measure.snapped:
+        before = record["t"] <= measure.onset_time_s
+        u_barr = float(np.max(record["energy"][before]) - pos.elastic_energy_j)
+        beta_crit = float(np.interp(measure.onset_time_s, record["t"], record["push"]))
+    return MechanismResult(th, bistable, _psi(pos), _psi(neg), pos.elastic_energy_j, neg.elastic_energy_j,
+                           measure, u_barr, abs(beta_crit), time.perf_counter() - t_wall,
+                           record["t"], record["psi"], record["push"], record["energy"],
+                           _l1=geometry.core_half_length_m)
+
+
+def _psi(state: AssembledState) -> float:
+    return float(np.mean(list(state.psi_l_deg.values())))
+
+
+def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dict[str, np.ndarray]:
+    m = clip.model
+    data = mujoco.MjData(m)
+    start.restore(clip, data)
+    pusher = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "pusher")
+    for eq_name, body in zip(("core_end_pos", "core_end_neg"), clip.kink_bodies):
+        eq = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, eq_name)
+        kink = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, body)
+        m.eq_data[eq, 3:6] = data.xpos[kink] - data.xpos[pusher]  # pin where the kink is now
+        data.eq_active[eq] = 1
+    meter = stepping.ElasticEnergyMeter(m, data, start.elastic_energy_j)
+    dt = m.opt.timestep
+    psi0 = _psi(start)
+    # Push towards the side opposite to the bulge (the kinks sit on the bulge side).
+    bulge = math.copysign(1.0, float(np.mean([data.xpos[mujoco.mj_name2id(
+        m, mujoco.mjtObj.mjOBJ_BODY, b)][1] for b in clip.kink_bodies])))
+    velocity = -bulge * settings.push_speed_m_s
+    times, psis, pushes, energies = [], [], [], []
+    push, snapped_at = 0.0, None
+    while True:
+        if snapped_at is None:
+            push += velocity * dt
+            if abs(push) > settings.max_push_m:
+                break
+        elif data.time - snapped_at > settings.settle_time_s:
+            break
+        clip.set_push(push)
+        meter.step("snap")
+        psi = float(np.mean(list(clip.tip_angles_deg(data).values())))
+        times.append(data.time)
+        psis.append(psi)
+        pushes.append(push)
+        energies.append(meter.energy_j)
+        if snapped_at is None and np.sign(psi) != np.sign(psi0):
+            snapped_at = data.time
+    # Release: bring the pusher back to zero, let go of the core ends, and hold.
+    push_end = push
+    release_steps = round(settings.release_time_s / dt)
+    for i in range(release_steps):
+        s = (i + 1) / release_steps
+        clip.set_push(push_end * (1.0 - s * s * (3.0 - 2.0 * s)))
+        meter.step("release")
+    for eq_name in ("core_end_pos", "core_end_neg"):
+        data.eq_active[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, eq_name)] = 0
+    for _ in range(release_steps):
+        meter.step("release")
+    released = float(np.mean(list(clip.tip_angles_deg(data).values())))
+    # Energies lag one step (see ElasticEnergyMeter): shift them onto their own times.
+    e = np.asarray(energies)
+    energy = np.r_[start.elastic_energy_j, e[1:]] if e.size else e
+    return {"t": np.asarray(times), "psi": np.asarray(psis), "push": np.asarray(pushes),
+            "energy": energy, "psi_released": released}

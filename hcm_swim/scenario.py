@@ -1,0 +1,153 @@
+"""Scenarios: TOML files read into frozen, validated dataclasses, with ``section.key=value`` overrides.
+
+A mechanism scenario has the sections
+
+    [clip]      theta_deg, gamma_s, total_length_mm, width_mm, thickness_mm, material, tip_joint,
+                rivet_mass_g, rivet_inertia_kg_m2
+    [material]  optional overrides of the named material: young_pa, density_kg_m3, poisson, loss_factor
+    [sim]       elements, timestep_s, solver_iterations, solver_tolerance
+    [assembly]  closing_time_s, settle_time_s, settle_damping_s, imperfection_fraction, max_gap_fraction
+    [snap]      push_speed_m_s, max_push_m, settle_time_s, release_time_s
+
+Units are in the key names; they are converted to SI here, once.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import pathlib
+import tomllib
+from typing import Any
+
+from hcm_swim.assembly import AssemblySettings
+from hcm_swim.clip_model import ClipOptions, Resolution
+from hcm_swim.geometry import RibbonGeometry
+from hcm_swim.materials import Material, material_by_name
+from hcm_swim.mechanism import SnapSettings
+
+SCENARIO_DIR = pathlib.Path(__file__).resolve().parent.parent / "scenarios"
+
+
+class ScenarioError(ValueError):
+    """A scenario file or override is malformed; the message names the field."""
+
+
+_CLIP_KEYS = {"theta_deg": float, "gamma_s": float, "total_length_mm": float, "width_mm": float,
+              "thickness_mm": float, "material": str, "tip_joint": str, "rivet_mass_g": float,
+              "rivet_inertia_kg_m2": float}
+_REQUIRED_CLIP = ("theta_deg", "gamma_s", "total_length_mm", "width_mm", "thickness_mm", "material")
+_MATERIAL_KEYS = {f.name: float for f in dataclasses.fields(Material) if f.name != "name"}
+_SECTIONS = {
+    "clip": _CLIP_KEYS,
+    "material": _MATERIAL_KEYS,
+    "sim": {f.name: f.type for f in dataclasses.fields(Resolution)},
+    "assembly": {f.name: float for f in dataclasses.fields(AssemblySettings)},
+    "snap": {f.name: float for f in dataclasses.fields(SnapSettings)},
+}
+_TYPES = {"int": int, "float": float, "str": str}
+
+
+@dataclasses.dataclass(frozen=True)
+class MechanismScenario:
+    """Everything a mechanism run needs, in SI units."""
+
+    name: str
+    geometry: RibbonGeometry
+    material: Material
+    resolution: Resolution
+    options: ClipOptions
+    assembly: AssemblySettings
+    snap: SnapSettings
+    raw: dict[str, dict[str, Any]]  # the resolved TOML tables, for provenance
+
+
+def resolve_path(scenario: str | pathlib.Path) -> pathlib.Path:
+    """A path, or the name of a shipped scenario (``hcm_pneumatic_body``)."""
+    path = pathlib.Path(scenario)
+    if path.exists():
+        return path
+    shipped = SCENARIO_DIR / f"{path.stem}.toml"
+    if shipped.exists():
+        return shipped
+    names = sorted(p.stem for p in SCENARIO_DIR.glob("*.toml"))
+    raise ScenarioError(f"scenario {str(scenario)!r} not found (a path, or one of {names})")
+
+
+def load_scenario(scenario: str | pathlib.Path, overrides: list[str] | tuple[str, ...] = ()) -> MechanismScenario:
+    """Reads a scenario TOML, applies ``section.key=value`` overrides and validates it."""
+    path = resolve_path(scenario)
+    try:
+        tables = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as err:
+        raise ScenarioError(f"{path.name}: not valid TOML ({err})") from None
+    for item in overrides:
+        _apply_override(tables, item)
+    return from_tables(path.stem, tables)
+
+
+def from_tables(name: str, tables: dict[str, Any]) -> MechanismScenario:
+    """Validates parsed tables into a MechanismScenario (raises ScenarioError naming the field)."""
+    tables = {k: dict(v) if isinstance(v, dict) else v for k, v in tables.items()}
+    for section, values in tables.items():
+        if section not in _SECTIONS:
+            raise ScenarioError(f"unknown section [{section}]; expected one of {sorted(_SECTIONS)}")
+        if not isinstance(values, dict):
+            raise ScenarioError(f"{section} must be a table, got {values!r}")
+        for key, value in values.items():
+            if key not in _SECTIONS[section]:
+                raise ScenarioError(
+                    f"unknown key {section}.{key}; expected one of {sorted(_SECTIONS[section])}")
+            values[key] = _coerce(f"{section}.{key}", value, _SECTIONS[section][key])
+    clip = tables.get("clip", {})
+    missing = [k for k in _REQUIRED_CLIP if k not in clip]
+    if missing:
+        raise ScenarioError(f"missing clip.{missing[0]} (required: {', '.join(_REQUIRED_CLIP)})")
+    try:
+        geometry = RibbonGeometry(
+            theta_deg=clip["theta_deg"], gamma_s=clip["gamma_s"],
+            total_length_m=clip["total_length_mm"] * 1e-3, width_m=clip["width_mm"] * 1e-3,
+            thickness_m=clip["thickness_mm"] * 1e-3)
+        material = material_by_name(clip["material"], **tables.get("material", {}))
+        options_kw = {"tip_joint": clip.get("tip_joint", "rivet")}
+        if "rivet_mass_g" in clip:
+            options_kw["rivet_mass_kg"] = clip["rivet_mass_g"] * 1e-3
+        if "rivet_inertia_kg_m2" in clip:
+            options_kw["rivet_inertia_kg_m2"] = clip["rivet_inertia_kg_m2"]
+        options = ClipOptions(**options_kw)
+        resolution = Resolution(**tables.get("sim", {}))
+        assembly = AssemblySettings(**tables.get("assembly", {}))
+        snap = SnapSettings(**tables.get("snap", {}))
+    except ValueError as err:
+        raise ScenarioError(str(err)) from None
+    return MechanismScenario(name, geometry, material, resolution, options, assembly, snap, tables)
+
+
+def _coerce(field: str, value: Any, kind: Any) -> Any:
+    kind = _TYPES.get(kind, kind) if isinstance(kind, str) else kind
+    if kind is float and isinstance(value, (int, float)) and not isinstance(value, bool):
+        return float(value)
+    if kind is int and isinstance(value, int) and not isinstance(value, bool):
+        return value
+    if kind is int and isinstance(value, float) and value.is_integer():
+        return int(value)
+    if kind is str and isinstance(value, str):
+        return value
+    raise ScenarioError(f"{field} must be a {kind.__name__}, got {value!r}")
+
+
+def _apply_override(tables: dict[str, Any], item: str) -> None:
+    """Applies ``section.key=value``; the value is parsed as a TOML value (bare words are strings)."""
+    if "=" not in item or "." not in item.split("=", 1)[0]:
+        raise ScenarioError(f"--set {item!r}: expected section.key=value, e.g. clip.theta_deg=10")
+    target, text = item.split("=", 1)
+    section, key = target.strip().split(".", 1)
+    if section not in _SECTIONS:
+        raise ScenarioError(f"--set {item!r}: unknown section [{section}]; expected one of {sorted(_SECTIONS)}")
+    if key not in _SECTIONS[section]:
+        raise ScenarioError(f"--set {item!r}: unknown key {section}.{key}; "
+                            f"expected one of {sorted(_SECTIONS[section])}")
+    try:
+        value = tomllib.loads(f"v = {text.strip()}")["v"]
+    except tomllib.TOMLDecodeError:
+        value = text.strip()
+    tables.setdefault(section, {})[key] = value

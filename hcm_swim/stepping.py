@@ -1,0 +1,65 @@
+"""The one place that advances MuJoCo, and detects divergence the step it happens."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+
+class SimulationDiverged(RuntimeError):
+    """The state became non-finite or MuJoCo flagged instability."""
+
+
+_FATAL_WARNINGS = (
+    mujoco.mjtWarning.mjWARN_BADQACC,
+    mujoco.mjtWarning.mjWARN_BADQVEL,
+    mujoco.mjtWarning.mjWARN_BADQPOS,
+)
+
+
+def step(model: mujoco.MjModel, data: mujoco.MjData, phase: str) -> None:
+    """One mj_step; raises SimulationDiverged naming the phase, time and a hint."""
+    mujoco.mj_step(model, data)
+    bad = [w for w in _FATAL_WARNINGS if data.warning[w].number]
+    if bad or not np.isfinite(data.qpos).all():
+        names = ", ".join(mujoco.mjtWarning(w).name for w in bad) or "non-finite qpos"
+        raise SimulationDiverged(
+            f"simulation diverged during {phase} at t = {data.time:.4f} s ({names}); "
+            f"hint: halve sim.timestep_s (now {model.opt.timestep:g} s) or raise sim.solver_iterations")
+
+
+class ElasticEnergyMeter:
+    """Tracks the elastic energy of the rods by the work of MuJoCo's spring forces [J].
+
+    MuJoCo's energy computation (``mjENBL_ENERGY``) leaves out the 1D-flex (rod) elasticity, so the
+    stored energy is accumulated as U(q_{k+1}) = U(q_k) - dq_k . (f(q_k) + f(q_{k+1})) / 2, with f the
+    conservative ``qfrc_spring`` (damping is in ``qfrc_damper``) and dq_k = dt * v_{k+1}, the
+    discrete integrator's position increment: the trapezoid rule, O(dt^2) per step. ``mj_step``
+    leaves f(q_k) of the step's start in ``qfrc_spring``, so the trapezoid for a step is closed one
+    step later (no extra force evaluation); ``energy_j`` is the energy at ``energy_time_s``, one
+    step behind ``data.time`` (call ``sync()`` to close it).
+    """
+
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, energy_j: float = 0.0):
+        self.model, self.data = model, data
+        self.energy_j = energy_j
+        self.energy_time_s = data.time
+        self._pending: tuple[np.ndarray, np.ndarray] | None = None  # (dq_k, f(q_k))
+
+    def step(self, phase: str) -> None:
+        step(self.model, self.data, phase)
+        self._close(self.data.qfrc_spring, self.data.time - self.model.opt.timestep)
+        self._pending = (self.model.opt.timestep * self.data.qvel.copy(), self.data.qfrc_spring.copy())
+
+    def sync(self) -> float:
+        """Closes the last step (one force evaluation) and returns the energy at data.time [J]."""
+        mujoco.mj_forward(self.model, self.data)
+        self._close(self.data.qfrc_spring, self.data.time)
+        self._pending = None
+        return self.energy_j
+
+    def _close(self, force_now: np.ndarray, time_now: float) -> None:
+        if self._pending is not None:
+            dq, f_old = self._pending
+            self.energy_j -= 0.5 * float(dq @ (f_old + force_now))
+            self.energy_time_s = time_now
