@@ -193,3 +193,30 @@ def _load(path: pathlib.Path):
             out.append(AssembledState(meta["side"], z[f"{k}_state"].copy(), meta["psi_l_deg"],
                                       meta["elastic_energy_j"], meta["rivet_gap_m"]))
     return tuple(out)
+
+
+def export_mjcf(clip: ClipModel, states: tuple[AssembledState, AssembledState], path: pathlib.Path) -> None:
+    """Writes the clip as MJCF with the rivet closed and keyframes ``assembled`` / ``assembled_mirror``.
+
+    The keyframes hold qpos only (MuJoCo keyframes carry no rod reference frames); loading one
+    re-propagates the frames from the first edge, which is what the viewer needs.
+    """
+    spec = clip.spec.copy()
+    if clip.options.tip_joint == "rivet":
+        for k, axis in enumerate("xyz"):
+            data = list(spec.equality(f"rivet_{axis}").data)
+            data[0] = float(clip.closing_offset[k])
+            spec.equality(f"rivet_{axis}").data = data
+    else:
+        data = list(spec.equality("rivet").data)
+        data[3:6] = [0.0, 0.0, 0.0]
+        spec.equality("rivet").data = data
+    scratch = mujoco.MjData(clip.model)
+    for name, st in (("assembled", states[0]), ("assembled_mirror", states[1])):
+        mujoco.mj_setState(clip.model, scratch, st.state, mujoco.mjtState.mjSTATE_INTEGRATION)
+        spec.add_key(name=name, qpos=scratch.qpos.tolist())
+    xml = spec.to_xml()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.NamedTemporaryFile("w", dir=path.parent, suffix=".xml", delete=False) as tmp:
+        tmp.write(xml)
+    os.replace(tmp.name, path)

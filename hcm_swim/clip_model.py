@@ -55,7 +55,7 @@ class Resolution:
 
     elements: int = 40
     timestep_s: float = 1e-3
-    solver_iterations: int = 100
+    solver_iterations: int = 1000
     solver_tolerance: float = 1e-8
 
     def __post_init__(self) -> None:
@@ -228,22 +228,9 @@ def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.E
     ET.SubElement(pusher, "inertial", pos="0 0 0", mass="0.05", diaginertia="1e-4 1e-4 1e-4")
     section = RectangularSection(geometry.width_m, geometry.thickness_m)
     for name, _side in HALVES:
-        pts = polylines[name]
-        n = len(pts)
-        fc = ET.SubElement(core, "flexcomp", name=name, type="direct", dim="1", point=_fmt(pts),
-                           element=" ".join(f"{i} {i + 1}" for i in range(n - 1)),
-                           mass=_fmt([material.density_kg_m3 * section.area_m2 * geometry.half_length_m]),
-                           rgba="0.9 0.45 0.55 1")
-        # Inextensible edges; stiff soft constraint (the default solref let the rod stretch ~4 %).
-        ET.SubElement(fc, "edge", equality="true", solref=_fmt([2 * dt, 1]),
-                      solimp="0.99 0.999 0.001")
-        # sectionsize is (thin, wide) half sizes: the wide side stays in the ribbon's x-z plane.
-        ET.SubElement(fc, "elasticity", young=_fmt([material.young_pa]), poisson=_fmt([material.poisson]),
-                      damping=_fmt([beta]), section="box",
-                      sectionsize=_fmt([geometry.thickness_m / 2, geometry.width_m / 2]))
-        ET.SubElement(fc, "contact", contype="0", conaffinity="0")
+        n = len(polylines[name])
         pins = [0, 1] + ([n - 2, n - 1] if options.tip_joint == "rivet" else [])
-        ET.SubElement(fc, "pin", id=" ".join(map(str, pins)))
+        _add_rod(core, name, polylines[name], geometry.width_m, geometry.thickness_m, material, beta, dt, pins)
     equality = ET.SubElement(root, "equality")
     ET.SubElement(equality, "joint", name="core_drive", joint1="core_rotation",
                   solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
@@ -273,6 +260,50 @@ def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.E
         ET.SubElement(equality, "connect", name="rivet", body1=f"arm_pos_{n - 1}", body2=f"arm_neg_{n - 1}",
                       anchor="0 0 0", solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
     return root
+
+
+def _add_rod(parent: ET.Element, name: str, points: np.ndarray, width_m: float, thickness_m: float,
+             material: Material, damping_s: float, timestep_s: float, pins: list[int]) -> None:
+    """One open-chain discrete elastic rod with a box section (the ribbon's building block)."""
+    n = len(points)
+    rho_a = material.density_kg_m3 * width_m * thickness_m
+    length = float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+    fc = ET.SubElement(parent, "flexcomp", name=name, type="direct", dim="1", point=_fmt(points),
+                       element=" ".join(f"{i} {i + 1}" for i in range(n - 1)),
+                       mass=_fmt([rho_a * length]), rgba="0.9 0.45 0.55 1")
+    # Inextensible edges; stiff soft constraint (the default solref let the rod stretch ~4 %).
+    ET.SubElement(fc, "edge", equality="true", solref=_fmt([2 * timestep_s, 1]), solimp="0.99 0.999 0.001")
+    # sectionsize is (thin, wide) half sizes: the wide side stays in the rod's x-z plane.
+    ET.SubElement(fc, "elasticity", young=_fmt([material.young_pa]), poisson=_fmt([material.poisson]),
+                  damping=_fmt([damping_s]), section="box", sectionsize=_fmt([thickness_m / 2, width_m / 2]))
+    ET.SubElement(fc, "contact", contype="0", conaffinity="0")
+    ET.SubElement(fc, "pin", id=" ".join(map(str, pins)))
+
+
+def build_strip(length_m: float, width_m: float, thickness_m: float, material: Material, elements: int,
+                timestep_s: float = 1e-4, damping_s: float = 0.0, solver_iterations: int = 100) -> mujoco.MjModel:
+    """A straight strip along x, clamped at x = 0 (first edge pinned), wide side in the x-z plane.
+
+    Built with the same rod code as the clip, for checks against closed forms (cantilever
+    deflection, natural frequency, lateral-torsional buckling). The tip vertex body is
+    ``strip_{elements}``; vertices carry the lumped mass rho*A*(half of each adjacent edge).
+    """
+    points = np.column_stack([np.linspace(0.0, length_m, elements + 1), np.zeros(elements + 1),
+                              np.zeros(elements + 1)])
+    root = ET.Element("mujoco", model="strip")
+    option = ET.SubElement(root, "option", timestep=_fmt([timestep_s]), integrator="discrete",
+                           solver="Newton", iterations=str(solver_iterations), gravity="0 0 0")
+    ET.SubElement(option, "flag", contact="disable")
+    world = ET.SubElement(root, "worldbody")
+    _add_rod(world, "strip", points, width_m, thickness_m, material, damping_s, timestep_s, [0, 1])
+    spec = mujoco.MjSpec.from_string(ET.tostring(root, encoding="unicode"))
+    rho_a = material.density_kg_m3 * width_m * thickness_m
+    edge = length_m / elements
+    for i in range(2, elements + 1):
+        body = spec.body(f"strip_{i}")
+        body.mass = rho_a * edge * (0.5 if i == elements else 1.0)
+        body.inertia = [1e-12] * 3
+    return spec.compile()
 
 
 def _core_elements(polylines) -> int:

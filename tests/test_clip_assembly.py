@@ -1,0 +1,97 @@
+"""The assembled clip: two mirror states of equal energy, psi_l convergence, the energy meter,
+and shipped models stepping without MuJoCo warnings."""
+
+import pathlib
+
+import mujoco
+import numpy as np
+import pytest
+
+from hcm_swim import MATERIALS, ClipOptions, Resolution, RibbonGeometry, assemble, build_clip, theory
+from hcm_swim.clip_model import build_strip
+from hcm_swim.stepping import ElasticEnergyMeter
+
+PNEUMATIC = RibbonGeometry(-3.0, 6.0, 0.175, 0.015, 0.381e-3)
+PLASTIC = MATERIALS["plastic"]
+MODELS = sorted(pathlib.Path(__file__).resolve().parent.parent.glob("models/*/*.xml"))
+
+
+@pytest.fixture(scope="module")
+def states():
+    clip = build_clip(PNEUMATIC, PLASTIC, Resolution(elements=40))
+    return assemble(clip, use_cache=False)
+
+
+def test_two_mirror_states_of_equal_energy(states):
+    pos, neg = states
+    psi_pos, psi_neg = np.mean(list(pos.psi_l_deg.values())), np.mean(list(neg.psi_l_deg.values()))
+    assert psi_pos > 10 and psi_neg < -10
+    # Mirror images: equal |psi_l| and energy. 1 % covers the settle residue (measured 0.3 %).
+    assert abs(psi_neg) == pytest.approx(psi_pos, rel=0.01)
+    assert neg.elastic_energy_j == pytest.approx(pos.elastic_energy_j, rel=0.01)
+    assert pos.elastic_energy_j > 0
+
+
+def test_rivet_is_closed(states):
+    for st in states:
+        assert st.rivet_gap_m < 1e-4 * PNEUMATIC.total_length_m
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "open: psi_l does not converge yet with the rivet joint: it moved 0.93 deg from 24 to 40 "
+    "elements and 2.2 deg from 40 to 64 (MuJoCo warned of an ill-conditioned M+K at 64). The "
+    "clamped core-centre and rivet edges shrink with the element size; see docs/mechanism.md"))
+def test_psi_l_converges_with_elements():
+    # Differences between successive refinements shrink; the finest is within 3 % of the next
+    # coarser one.
+    psi = {}
+    for n in (24, 40, 64):
+        clip = build_clip(PNEUMATIC, PLASTIC, Resolution(elements=n))
+        pos, _ = assemble(clip, use_cache=False)
+        psi[n] = float(np.mean(list(pos.psi_l_deg.values())))
+    assert abs(psi[64] - psi[40]) < abs(psi[40] - psi[24]) + 0.2
+    assert psi[64] == pytest.approx(psi[40], rel=0.03)
+
+
+def test_ball_joint_gives_a_smaller_angle_than_the_rivet(states):
+    clip = build_clip(PNEUMATIC, PLASTIC, Resolution(elements=40), ClipOptions(tip_joint="ball"))
+    ball, _ = assemble(clip, use_cache=False)
+    rivet = np.mean(list(states[0].psi_l_deg.values()))
+    assert 0 < abs(np.mean(list(ball.psi_l_deg.values()))) < rivet
+
+
+def test_energy_meter_matches_cantilever_work():
+    # A static tip load P on a cantilever stores U = P delta / 2 (linear elasticity); the meter
+    # integrates the spring forces' work along the damped approach. 2 %: trapezoid + settle residue.
+    length, n = 0.1, 20
+    model = build_strip(length, 0.015, 0.381e-3, PLASTIC, n, timestep_s=1e-3, damping_s=2e-3)
+    data = mujoco.MjData(model)
+    tip = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{n}")
+    meter = ElasticEnergyMeter(model, data)
+    p = 0.01
+    for _ in range(3000):
+        data.xfrc_applied[tip, :3] = [0, p, 0]
+        meter.step("test")
+    energy = meter.sync()
+    assert energy == pytest.approx(0.5 * p * data.xpos[tip][1], rel=0.02)
+
+
+def test_unclosable_geometry_is_refused_by_the_builder():
+    with pytest.raises(ValueError, match=r"closing angle .* <= 0"):
+        build_clip(RibbonGeometry(-40.0, 2.0, 0.174, 0.02, 0.762e-3), PLASTIC)
+
+
+@pytest.mark.parametrize("path", MODELS, ids=[p.parent.name for p in MODELS])
+def test_shipped_models_step_without_warnings(path):
+    model = mujoco.MjModel.from_xml_path(str(path))
+    data = mujoco.MjData(model)
+    for key in range(model.nkey):
+        mujoco.mj_resetDataKeyframe(model, data, key)
+        for _ in range(int(1.0 / model.opt.timestep)):
+            mujoco.mj_step(model, data)
+        assert np.all(np.isfinite(data.qpos))
+        assert [w.number for w in data.warning] == [0] * len(data.warning)
+
+
+def test_models_are_shipped():
+    assert MODELS, "models/ holds no MJCF"

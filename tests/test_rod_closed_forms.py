@@ -1,0 +1,96 @@
+"""The rod model (same builder code as the clip) against Euler-Bernoulli and Timoshenko closed forms."""
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from hcm_swim import MATERIALS, RectangularSection
+from hcm_swim.clip_model import build_strip
+
+PLASTIC = MATERIALS["plastic"]
+L, H, T = 0.1, 0.015, 0.381e-3
+SECTION = RectangularSection(H, T)
+EI = PLASTIC.young_pa * SECTION.weak_inertia_m4
+
+
+def _tip(model, data, elements):
+    return data.xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{elements}")]
+
+
+def _static(model, force, steps, elements):
+    data = mujoco.MjData(model)
+    tip = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{elements}")
+    for _ in range(steps):
+        data.xfrc_applied[tip, :3] = force
+        mujoco.mj_step(model, data)
+    return data
+
+
+def _deflection_error(n):
+    model = build_strip(L, H, T, PLASTIC, n, timestep_s=1e-3, damping_s=2e-3)
+    p = 3 * EI * 0.01 * L / L**3  # 1 % of L by delta = P L^3 / (3 E I)
+    data = _static(model, [0, p, 0], 3000, n)
+    assert np.all(np.isfinite(data.qpos))
+    return _tip(model, data, n)[1] / (0.01 * L) - 1.0
+
+
+def test_cantilever_tip_deflection_converges_first_order():
+    # delta = P L^3 / (3 E I). The clamped first edge is rigid and the bending of its far vertex
+    # is spread over half an edge on each side, so the rod behaves as clamped half an edge out:
+    # delta_N ~ (L - l_e/2)^3, an O(1/N) error (-7.3 % at N = 20, -3.7 % at N = 40, measured).
+    coarse, fine = _deflection_error(20), _deflection_error(40)
+    assert -0.08 < coarse < 0
+    assert abs(fine) < abs(coarse) / 1.8  # first order: halving l_e halves the error
+
+
+def _frequency_error(n):
+    model = build_strip(L, H, T, PLASTIC, n, timestep_s=2e-5)
+    data = mujoco.MjData(model)
+    tip = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{n}")
+    # Release from the static cantilever curve (close to the first mode), no damping.
+    x = np.linspace(0, L, n + 1)
+    shape = (x / L) ** 2 * (3 - x / L) / 2 * 1e-3
+    for i in range(2, n + 1):
+        body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{i}")
+        data.qpos[model.jnt_qposadr[model.body_jntadr[body] + 1]] = shape[i]
+    omega = 1.8751**2 * math.sqrt(EI / (PLASTIC.density_kg_m3 * SECTION.area_m2 * L**4))
+    ys, ts = [], []
+    for _ in range(int(2.5 * 2 * math.pi / omega / model.opt.timestep)):
+        mujoco.mj_step(model, data)
+        ys.append(data.xpos[tip][1])
+        ts.append(data.time)
+    ys, ts = np.array(ys), np.array(ts)
+    up = np.flatnonzero((ys[:-1] < 0) & (ys[1:] >= 0))
+    assert len(up) >= 2
+    return 2 * math.pi / np.mean(np.diff(ts[up])) / omega - 1.0
+
+
+def test_first_natural_frequency_converges_first_order():
+    # omega_1 = 1.8751^2 sqrt(EI / (rho A L^4)) in vacuum. The same half-edge clamp offset as for
+    # the deflection gives omega ~ 1/(L - l_e/2)^2: +5.2 % at N = 20 (measured), halving with l_e.
+    coarse, fine = _frequency_error(20), _frequency_error(40)
+    assert 0 < coarse < 0.06
+    assert abs(fine) < abs(coarse) / 1.7
+
+
+def _lateral_response(load_factor, n=24):
+    """Tip lateral (y) deflection under an in-plane tip load factor * P_cr with an imperfection."""
+    gj = PLASTIC.shear_modulus_pa * SECTION.torsion_constant_m4
+    p_cr = 4.013 * math.sqrt(EI * gj) / L**2
+    model = build_strip(L, H, T, PLASTIC, n, timestep_s=1e-3, damping_s=5e-3)
+    data = _static(model, [0, 1e-3 * p_cr, load_factor * p_cr], 4000, n)
+    return abs(_tip(model, data, n)[1])
+
+
+def test_lateral_torsional_buckling_load():
+    # Timoshenko & Gere: a tip-loaded cantilever strip buckles at 4.013 sqrt(EI GJ) / L^2. With a
+    # small lateral imperfection load (0.1 % of P_cr) the lateral response stays small below the
+    # critical load and is large (post-buckled) above it. Measured at N = 24: 0.3 mm at 0.9 P_cr,
+    # 0.7 mm at 1.1, 2.4 mm at 1.2, 33 mm at 1.5: the rod buckles between 1.1 and 1.25 P_cr. The
+    # half-edge clamp offset (see the deflection test) accounts for +4 %; the rest is an open
+    # discrepancy reported in docs/mechanism.md. The bracket asserted is [0.9, 1.25] P_cr.
+    below, above = _lateral_response(0.9), _lateral_response(1.25)
+    assert below < 0.005 * L
+    assert above > 10 * below

@@ -1,0 +1,92 @@
+"""Scenario lint and bad input: every shipped scenario loads; malformed ones give one clear error."""
+
+import pathlib
+
+import pytest
+
+from hcm_swim import ScenarioError, load_scenario
+from hcm_swim.cli import main
+from hcm_swim.scenario import SCENARIO_DIR
+
+SHIPPED = sorted(p.stem for p in SCENARIO_DIR.glob("*.toml"))
+
+
+def test_the_four_mechanism_scenarios_ship():
+    assert {"hcm_pneumatic_body", "hcm_servo_body", "snap_plastic", "snap_steel"} <= set(SHIPPED)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_every_scenario_loads(name):
+    scenario = load_scenario(name)
+    assert scenario.geometry.is_closable
+
+
+def test_paper_design_values_are_in_the_scenarios():
+    s = load_scenario("hcm_pneumatic_body")
+    assert (s.geometry.theta_deg, s.geometry.gamma_s) == (-3.0, 6.0)
+    assert s.geometry.thickness_m == pytest.approx(0.381e-3)
+    assert s.geometry.total_length_m == pytest.approx(0.175)
+    assert load_scenario("snap_steel").material.name == "steel"
+
+
+def test_override_sets_a_field():
+    s = load_scenario("snap_plastic", ["clip.theta_deg=10", "sim.elements=24", "clip.tip_joint=ball"])
+    assert s.geometry.theta_deg == 10.0 and s.resolution.elements == 24 and s.options.tip_joint == "ball"
+
+
+@pytest.mark.parametrize("override, message", [
+    ("clip.gamma_s=0.8", "clip.gamma_s must be > 1 (L2 > L1, otherwise the tips cannot meet), got 0.8"),
+    ("clip.thickness_mm=-1", "clip.thickness must be > 0, got -0.001 m"),
+    ("clip.width_mm=0.2", "clip.width (0.0002 m) must exceed clip.thickness (0.000381 m): the ribbon is a thin strip"),
+    ("clip.material=wood", "clip.material: unknown material 'wood'; choose one of ['paper', 'plastic', 'steel']"),
+    ("clip.colour=red", "--set 'clip.colour=red': unknown key clip.colour; expected one of "
+                        "['gamma_s', 'material', 'rivet_inertia_kg_m2', 'rivet_mass_g', 'theta_deg', "
+                        "'thickness_mm', 'tip_joint', 'total_length_mm', 'width_mm']"),
+    ("sim.elements=7", "sim.elements must be an even number >= 12, got 7"),
+    ("sim.timestep_s=fast", "sim.timestep_s must be a float, got 'fast'"),
+    ("theta_deg=3", "--set 'theta_deg=3': expected section.key=value, e.g. clip.theta_deg=10"),
+    ("material.poisson=0.7", "material.poisson must be in [0, 0.5), got 0.7"),
+])
+def test_bad_values_give_exact_messages(override, message):
+    with pytest.raises(ScenarioError) as err:
+        load_scenario("hcm_pneumatic_body", [override])
+    assert str(err.value) == message
+
+
+def test_malformed_toml(tmp_path: pathlib.Path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[clip]\ntheta_deg = = 3\n")
+    with pytest.raises(ScenarioError, match=r"^bad.toml: not valid TOML \("):
+        load_scenario(bad)
+
+
+def test_missing_and_unknown_sections(tmp_path: pathlib.Path):
+    path = tmp_path / "s.toml"
+    path.write_text("[clip]\ntheta_deg = 3.0\n")
+    with pytest.raises(ScenarioError) as err:
+        load_scenario(path)
+    assert str(err.value) == ("missing clip.gamma_s (required: theta_deg, gamma_s, total_length_mm, "
+                              "width_mm, thickness_mm, material)")
+    path.write_text("[fluid]\nrho = 1000\n")
+    with pytest.raises(ScenarioError, match=r"^unknown section \[fluid\]"):
+        load_scenario(path)
+
+
+def test_cli_bad_input_is_one_line_and_nonzero(capsys):
+    assert main(["theory", "hcm_pneumatic_body", "--set", "clip.gamma_s=0.5"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["hcm-swim: error: clip.gamma_s must be > 1 (L2 > L1, otherwise the tips cannot meet), got 0.5"]
+
+
+def test_cli_theory_json(capsys):
+    import json
+    assert main(["theory", "hcm_pneumatic_body", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["bistable"] is True and out["psi_l_deg"] == pytest.approx(35.57, abs=0.02)
+
+
+def test_non_bistable_geometry_is_a_result_not_a_crash(capsys):
+    import json
+    assert main(["mechanism", "hcm_servo_body", "--set", "clip.theta_deg=-40", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["bistable"] is False and out["closing_angle_deg"] < 0
