@@ -61,19 +61,21 @@ def test_ball_joint_gives_a_smaller_angle_than_the_rivet(states):
 
 
 def test_energy_meter_matches_cantilever_work():
-    # A static tip load P on a cantilever stores U = P delta / 2 (linear elasticity); the meter
-    # integrates the spring forces' work along the damped approach. 2 %: trapezoid + settle residue.
+    # A static tip load P on a cantilever stores U = P delta / 2 (linear elasticity: the load is
+    # sized for delta ~ 1 % of L); the meter integrates the spring forces' work along the damped
+    # approach. 1 %: trapezoid rule and settle residue.
     length, n = 0.1, 20
     model = build_strip(length, 0.015, 0.381e-3, PLASTIC, n, timestep_s=1e-3, damping_s=2e-3)
     data = mujoco.MjData(model)
     tip = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{n}")
     meter = ElasticEnergyMeter(model, data)
-    p = 0.01
+    ei = PLASTIC.young_pa * 0.015 * 0.381e-3**3 / 12
+    p = 3 * ei * 0.01 * length / length**3
     for _ in range(3000):
         data.xfrc_applied[tip, :3] = [0, p, 0]
         meter.step("test")
     energy = meter.sync()
-    assert energy == pytest.approx(0.5 * p * data.xpos[tip][1], rel=0.02)
+    assert energy == pytest.approx(0.5 * p * data.xpos[tip][1], rel=0.01)
 
 
 def test_unclosable_geometry_is_refused_by_the_builder():
