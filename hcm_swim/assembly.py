@@ -158,8 +158,8 @@ def _apply_imperfection(clip: ClipModel, data: mujoco.MjData, amplitude_fraction
             y_joint = m.body_jntadr[body_id] + 1  # flexcomp vertex bodies: slides x, y, z
             data.qpos[m.jnt_qposadr[y_joint]] = amplitude_fraction * l * (s / l) ** 2
     if clip.options.tip_joint == "rivet":
-        free = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "rivet_pos")]
-        data.qpos[free + 1] += amplitude_fraction * l
+        rivet_y = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "rivet_pos_y")]
+        data.qpos[rivet_y] += amplitude_fraction * l
 
 
 def _rivet_gap(clip: ClipModel, data: mujoco.MjData) -> float:

@@ -20,9 +20,9 @@ docs/mechanism.md); it is kept to show how much the joint model matters.
 The ``core`` body turns about the core's axis (z) on the hinge ``core_rotation``, held by the joint
 equality ``core_drive`` (a servo horn turning the core; at zero it is the theory's clamp at the core
 centre). Turning the core alone only rotates the free clip rigidly, so the snap trigger pushes the
-core end: the ``pusher`` body slides along y (``push``, held by the joint equality ``push_drive``)
-and the ``connect`` equalities ``core_end_pos`` / ``core_end_neg`` (inactive until the trigger turns
-them on) pin the two kink vertices, the ends of the core, to it.
+core end out of plane: the joint equalities ``core_end_pos`` / ``core_end_neg`` (inactive until the
+trigger turns them on) hold the y slide of each kink vertex (the ends of the core, joints
+``core_end_pos_y`` / ``core_end_neg_y``) at a target the trigger moves; x and z stay free.
 """
 
 from __future__ import annotations
@@ -88,6 +88,8 @@ class ClipOptions:
     tip_joint: Literal["rivet", "ball"] = "rivet"
     rivet_mass_kg: float = 1e-4
     rivet_inertia_kg_m2: float = 1e-6
+    rivet_axial_inertia_kg_m2: float = 1e-6
+    core_clamp_length_m: float | None = None
     gravity: bool = False
 
     def __post_init__(self) -> None:
@@ -97,6 +99,9 @@ class ClipOptions:
             raise ValueError(f"clip.rivet_mass_kg must be > 0, got {self.rivet_mass_kg}")
         if self.rivet_inertia_kg_m2 <= 0:
             raise ValueError(f"clip.rivet_inertia_kg_m2 must be > 0, got {self.rivet_inertia_kg_m2}")
+        if self.rivet_axial_inertia_kg_m2 <= 0:
+            raise ValueError(
+                f"clip.rivet_axial_inertia_kg_m2 must be > 0, got {self.rivet_axial_inertia_kg_m2}")
 
 
 @dataclasses.dataclass
@@ -147,9 +152,10 @@ class ClipModel:
         core_n, _ = split_elements(self.geometry, self.resolution.elements)
         return tuple(f"{name}_{core_n}" for name, _ in HALVES)
 
-    def set_push(self, displacement_m: float) -> None:
-        """Target of the core-end pusher along y [m]."""
-        self.model.eq_data[self.model.equality("push_drive").id, 0] = displacement_m
+    def set_core_end_targets(self, y_m: tuple[float, float]) -> None:
+        """Targets of the two core-end (kink) y slides [m], world y of each kink."""
+        for name, y in zip(("core_end_pos", "core_end_neg"), y_m):
+            self.model.eq_data[self.model.equality(name).id, 0] = y
 
     def set_core_rotation(self, angle_rad: float) -> None:
         """Target of the core drive (rotation of the core about z) [rad]."""
@@ -174,6 +180,20 @@ def first_bending_frequency_rad_s(geometry: RibbonGeometry, material: Material) 
     return 1.8751**2 * math.sqrt(ei / (rho_a * geometry.half_length_m**4))
 
 
+def flex_damping_for_loss_factor(loss_factor: float, omega_rad_s: float, width_m: float,
+                                 thickness_m: float) -> float:
+    """MuJoCo ``elasticity/damping`` [s] that gives a box-section rod the loss factor eta at omega
+    in weak-axis bending.
+
+    Rayleigh stiffness-proportional damping has loss factor 2 zeta = beta omega. MuJoCo damps the
+    weak axis of a box section with the geometric mean sqrt(k_weak k_strong) = k_weak h / t
+    (XMLreference, flex/elasticity, "Box sections"), so its coefficient must be scaled by t / h
+    (measured in tests/test_rod_closed_forms.py). Without this the plastic ribbon's snap was
+    damped with zeta ~ 0.4 instead of 0.01 (docs/mechanism.md).
+    """
+    return loss_factor / omega_rad_s * thickness_m / width_m
+
+
 def build_clip(geometry: RibbonGeometry, material: Material,
                resolution: Resolution = Resolution(), options: ClipOptions = ClipOptions()) -> ClipModel:
     """Builds and compiles the flat (unassembled) clip; assembly.assemble() closes it."""
@@ -183,12 +203,23 @@ def build_clip(geometry: RibbonGeometry, material: Material,
             "<= 0: the tips meet without prestress, so there is no clip to build (theory reports it "
             "as not bistable)")
     core_n, arm_n = split_elements(geometry, resolution.elements)
-    polylines = {name: geometry.half_polyline(side, core_n, arm_n) for name, side in HALVES}
-    # Material damping: Rayleigh stiffness-proportional coefficient beta = eta / omega, which gives
-    # the loss factor eta at the first bending mode omega_1 (loss factor = 2 zeta = beta omega).
-    beta = material.loss_factor / first_bending_frequency_rad_s(geometry, material)
+    polylines = {name: geometry.half_polyline(side, core_n, arm_n, options.core_clamp_length_m)
+                 for name, side in HALVES}
+    beta = flex_damping_for_loss_factor(material.loss_factor,
+                                        first_bending_frequency_rad_s(geometry, material),
+                                        geometry.width_m, geometry.thickness_m)
     root = _clip_mjcf(geometry, material, resolution, options, polylines, beta)
-    spec = mujoco.MjSpec.from_string(ET.tostring(root, encoding="unicode"))
+    xml = ET.tostring(root, encoding="unicode")
+    # The core-end equalities name the kink vertices' y slides, which flexcomp leaves unnamed:
+    # parse once without them, name the joints, then add the equalities.
+    spec = mujoco.MjSpec.from_string(xml)
+    core_n = _core_elements(polylines)
+    for name, _side in HALVES:
+        joint = f"core_end_{name[4:]}_y"
+        spec.body(f"{name}_{core_n}").joints[1].name = joint  # slides x, y, z
+        spec.add_equality(name=f"core_end_{name[4:]}", type=mujoco.mjtEq.mjEQ_JOINT,
+                          objtype=mujoco.mjtObj.mjOBJ_JOINT, name1=joint, active=False,
+                          solref=[2 * resolution.timestep_s, 1.0], solimp=[0.9999, 0.9999, 0.001, 0.5, 2.0])
     _lump_masses(spec, geometry, material, polylines, options)
     tip_pos, tip_neg = polylines["arm_pos"][-1], polylines["arm_neg"][-1]
     if options.tip_joint == "rivet":
@@ -223,9 +254,6 @@ def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.E
     # The core is held by a stiff drive (a servo horn and its holder): its inertia only has to be
     # large enough for the solver; 1e-7 kg m^2 made the clamped rods diverge at the first step.
     ET.SubElement(core, "inertial", pos="0 0 0", mass="0.05", diaginertia="1e-4 1e-4 1e-4")
-    pusher = ET.SubElement(world, "body", name="pusher")
-    ET.SubElement(pusher, "joint", name="push", type="slide", axis="0 1 0")
-    ET.SubElement(pusher, "inertial", pos="0 0 0", mass="0.05", diaginertia="1e-4 1e-4 1e-4")
     section = RectangularSection(geometry.width_m, geometry.thickness_m)
     for name, _side in HALVES:
         n = len(polylines[name])
@@ -234,24 +262,27 @@ def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.E
     equality = ET.SubElement(root, "equality")
     ET.SubElement(equality, "joint", name="core_drive", joint1="core_rotation",
                   solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
-    ET.SubElement(equality, "joint", name="push_drive", joint1="push",
-                  solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
-    core_n = _core_elements(polylines)
-    for name, _side in HALVES:
-        ET.SubElement(equality, "connect", name=f"core_end_{name[4:]}", body1=f"{name}_{core_n}",
-                      body2="pusher", anchor="0 0 0", active="false", solref=_fmt([2 * dt, 1]),
-                      solimp="0.9999 0.9999 0.001")
     tip_pos, tip_neg = polylines["arm_pos"][-1], polylines["arm_neg"][-1]
     if options.tip_joint == "rivet":
-        m_r, i_r = options.rivet_mass_kg / 2, options.rivet_inertia_kg_m2
+        m_r = options.rivet_mass_kg / 2
+        # Rivet frames: y is the rivet axis (the sheet normal).
+        i_r = [options.rivet_inertia_kg_m2] * 3
         rp = ET.SubElement(world, "body", name="rivet_pos", pos=_fmt(tip_pos))
-        ET.SubElement(rp, "freejoint", name="rivet_pos")
-        ET.SubElement(rp, "inertial", pos="0 0 0", mass=_fmt([m_r]), diaginertia=_fmt([i_r] * 3))
+        # Six joints instead of a free joint, so that the rotation about the rivet axis can carry
+        # its own armature (see ClipOptions.rivet_axial_inertia_kg_m2). Order z, y, x: the middle
+        # (y, in-plane) angle stays far from the gimbal singularity at 90 deg.
+        for axis, vec in zip("xyz", ("1 0 0", "0 1 0", "0 0 1")):
+            ET.SubElement(rp, "joint", name=f"rivet_pos_{axis}", type="slide", axis=vec)
+        for axis, vec in zip("zyx", ("0 0 1", "0 1 0", "1 0 0")):
+            ET.SubElement(rp, "joint", name=f"rivet_pos_r{axis}", type="hinge", axis=vec,
+                          armature=_fmt([options.rivet_axial_inertia_kg_m2 if axis == "y" else 0.0]))
+        ET.SubElement(rp, "inertial", pos="0 0 0", mass=_fmt([m_r]), diaginertia=_fmt(i_r))
         rn = ET.SubElement(rp, "body", name="rivet_neg", pos=_fmt(tip_neg - tip_pos))
         for axis, vec in zip("xyz", ("1 0 0", "0 1 0", "0 0 1")):
             ET.SubElement(rn, "joint", name=f"rivet_{axis}", type="slide", axis=vec)
-        ET.SubElement(rn, "joint", name="rivet_hinge", type="hinge", axis="0 1 0")
-        ET.SubElement(rn, "inertial", pos="0 0 0", mass=_fmt([m_r]), diaginertia=_fmt([i_r] * 3))
+        ET.SubElement(rn, "joint", name="rivet_hinge", type="hinge", axis="0 1 0",
+                      armature=_fmt([options.rivet_axial_inertia_kg_m2]))
+        ET.SubElement(rn, "inertial", pos="0 0 0", mass=_fmt([m_r]), diaginertia=_fmt(i_r))
         for axis in "xyz":
             ET.SubElement(equality, "joint", name=f"rivet_{axis}", joint1=f"rivet_{axis}",
                           solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
@@ -272,7 +303,7 @@ def _add_rod(parent: ET.Element, name: str, points: np.ndarray, width_m: float, 
                        element=" ".join(f"{i} {i + 1}" for i in range(n - 1)),
                        mass=_fmt([rho_a * length]), rgba="0.9 0.45 0.55 1")
     # Inextensible edges; stiff soft constraint (the default solref let the rod stretch ~4 %).
-    ET.SubElement(fc, "edge", equality="true", solref=_fmt([2 * timestep_s, 1]), solimp="0.99 0.999 0.001")
+    ET.SubElement(fc, "edge", equality="true", solref=_fmt([2 * timestep_s, 1]), solimp="0.9999 0.9999 0.001")
     # sectionsize is (thin, wide) half sizes: the wide side stays in the rod's x-z plane.
     ET.SubElement(fc, "elasticity", young=_fmt([material.young_pa]), poisson=_fmt([material.poisson]),
                   damping=_fmt([damping_s]), section="box", sectionsize=_fmt([thickness_m / 2, width_m / 2]))

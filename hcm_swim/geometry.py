@@ -87,15 +87,24 @@ class RibbonGeometry:
         """Unit vector of the flat arm on the +z (side=+1) or -z (side=-1) end of the core."""
         return np.array([math.cos(self.theta_rad), 0.0, side * math.sin(self.theta_rad)])
 
-    def half_polyline(self, side: int, core_elements: int, arm_elements: int) -> np.ndarray:
+    def half_polyline(self, side: int, core_elements: int, arm_elements: int,
+                      clamp_length_m: float | None = None) -> np.ndarray:
         """Points of one half of the flat ribbon, from the core centre to the tip, shape (n+1, 3) [m].
 
         side=+1 is the half at z > 0, side=-1 its mirror. The kink is a vertex of the polyline.
+        With ``clamp_length_m`` the first core edge has that length (the clamped edge at the core
+        centre) and the other core edges share the rest; otherwise core edges are equal.
         """
         if core_elements < 1 or arm_elements < 1:
             raise ValueError("each half needs at least one core and one arm element")
         l1, l2 = self.core_half_length_m, self.arm_length_m
-        core = [np.array([0.0, 0.0, side * l1 * i / core_elements]) for i in range(core_elements + 1)]
+        if clamp_length_m is None:
+            z = l1 * np.arange(core_elements + 1) / core_elements
+        else:
+            if not 0 < clamp_length_m < l1 / 2 or core_elements < 2:
+                raise ValueError(f"clamp length {clamp_length_m} m must be in (0, L1/2 = {l1 / 2} m)")
+            z = np.r_[0.0, np.linspace(clamp_length_m, l1, core_elements)]
+        core = [np.array([0.0, 0.0, side * zi]) for zi in z]
         kink = core[-1]
         arm = [kink + self.arm_direction(side) * (l2 * j / arm_elements)
                for j in range(1, arm_elements + 1)]

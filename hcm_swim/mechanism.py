@@ -1,8 +1,8 @@
 """The mechanism experiment: assemble, settle, snap by turning the core, measure.
 
 The snap is triggered the way the paper describes it, by a point displacement at the core end:
-with the core centre held (the theory's clamp), the two ends of the core segment (the kinks) are
-pinned to a pusher that moves out of plane at a constant, slow speed, towards the side opposite
+with the core centre held (the theory's clamp), the out-of-plane (y) positions of the two ends
+of the core segment (the kinks) are driven at a constant, slow speed (x and z stay free), towards the side opposite
 the clip's bulge (Fig. 1F loads the clip over ~5 s; |psi_l| first grows, then the clip snaps).
 Turning the core about its own axis is not a trigger for a free clip: it only rotates it rigidly.
 When the tip angle has changed sign and the clip has settled, the pusher returns to zero and is
@@ -131,18 +131,16 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dic
     m = clip.model
     data = mujoco.MjData(m)
     start.restore(clip, data)
-    pusher = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "pusher")
-    for eq_name, body in zip(("core_end_pos", "core_end_neg"), clip.kink_bodies):
-        eq = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, eq_name)
-        kink = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, body)
-        m.eq_data[eq, 3:6] = data.xpos[kink] - data.xpos[pusher]  # pin where the kink is now
-        data.eq_active[eq] = 1
+    kinks = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, b) for b in clip.kink_bodies]
+    y_start = tuple(float(data.xpos[k][1]) for k in kinks)
+    clip.set_core_end_targets(y_start)
+    for eq_name in ("core_end_pos", "core_end_neg"):
+        data.eq_active[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, eq_name)] = 1
     meter = stepping.ElasticEnergyMeter(m, data, start.elastic_energy_j)
     dt = m.opt.timestep
     psi0 = _psi(start)
     # Push towards the side opposite to the bulge (the kinks sit on the bulge side).
-    bulge = math.copysign(1.0, float(np.mean([data.xpos[mujoco.mj_name2id(
-        m, mujoco.mjtObj.mjOBJ_BODY, b)][1] for b in clip.kink_bodies])))
+    bulge = math.copysign(1.0, float(np.mean(y_start)))
     velocity = -bulge * settings.push_speed_m_s
     times, psis, pushes, energies = [], [], [], []
     push, snapped_at = 0.0, None
@@ -153,7 +151,7 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dic
                 break
         elif data.time - snapped_at > settings.settle_time_s:
             break
-        clip.set_push(push)
+        clip.set_core_end_targets(tuple(y + push for y in y_start))
         meter.step("snap")
         psi = float(np.mean(list(clip.tip_angles_deg(data).values())))
         times.append(data.time)
@@ -167,7 +165,7 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dic
     release_steps = round(settings.release_time_s / dt)
     for i in range(release_steps):
         s = (i + 1) / release_steps
-        clip.set_push(push_end * (1.0 - s * s * (3.0 - 2.0 * s)))
+        clip.set_core_end_targets(tuple(y + push_end * (1.0 - s * s * (3.0 - 2.0 * s)) for y in y_start))
         meter.step("release")
     for eq_name in ("core_end_pos", "core_end_neg"):
         data.eq_active[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, eq_name)] = 0

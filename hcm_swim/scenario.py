@@ -34,7 +34,7 @@ class ScenarioError(ValueError):
 
 _CLIP_KEYS = {"theta_deg": float, "gamma_s": float, "total_length_mm": float, "width_mm": float,
               "thickness_mm": float, "material": str, "tip_joint": str, "rivet_mass_g": float,
-              "rivet_inertia_kg_m2": float}
+              "rivet_inertia_kg_m2": float, "rivet_axial_inertia_kg_m2": float, "core_clamp_length_mm": float}
 _REQUIRED_CLIP = ("theta_deg", "gamma_s", "total_length_mm", "width_mm", "thickness_mm", "material")
 _MATERIAL_KEYS = {f.name: float for f in dataclasses.fields(Material) if f.name != "name"}
 _SECTIONS = {
@@ -111,8 +111,11 @@ def from_tables(name: str, tables: dict[str, Any]) -> MechanismScenario:
         options_kw = {"tip_joint": clip.get("tip_joint", "rivet")}
         if "rivet_mass_g" in clip:
             options_kw["rivet_mass_kg"] = clip["rivet_mass_g"] * 1e-3
-        if "rivet_inertia_kg_m2" in clip:
-            options_kw["rivet_inertia_kg_m2"] = clip["rivet_inertia_kg_m2"]
+        if "core_clamp_length_mm" in clip:
+            options_kw["core_clamp_length_m"] = clip["core_clamp_length_mm"] * 1e-3
+        for key in ("rivet_inertia_kg_m2", "rivet_axial_inertia_kg_m2"):
+            if key in clip:
+                options_kw[key] = clip[key]
         options = ClipOptions(**options_kw)
         resolution = Resolution(**tables.get("sim", {}))
         assembly = AssemblySettings(**tables.get("assembly", {}))

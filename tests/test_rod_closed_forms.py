@@ -94,3 +94,31 @@ def test_lateral_torsional_buckling_load():
     below, above = _lateral_response(0.9), _lateral_response(1.25)
     assert below < 0.005 * L
     assert above > 10 * below
+
+
+def test_material_damping_gives_the_loss_factor():
+    # Free decay of the first mode: logarithmic decrement delta = 2 pi zeta, and the loss factor
+    # eta = 2 zeta must be the one asked for (0.05 here, a larger value for a clean decay).
+    # 15 %: the decay is read off four periods of a lumped 20-element rod.
+    from hcm_swim.clip_model import flex_damping_for_loss_factor
+
+    n, eta = 20, 0.05
+    omega = 1.8751**2 * math.sqrt(EI / (PLASTIC.density_kg_m3 * SECTION.area_m2 * L**4))
+    beta = flex_damping_for_loss_factor(eta, omega, H, T)
+    model = build_strip(L, H, T, PLASTIC, n, timestep_s=2e-5, damping_s=beta)
+    data = mujoco.MjData(model)
+    tip = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{n}")
+    x = np.linspace(0, L, n + 1)
+    shape = (x / L) ** 2 * (3 - x / L) / 2 * 1e-3
+    for i in range(2, n + 1):
+        body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{i}")
+        data.qpos[model.jnt_qposadr[model.body_jntadr[body] + 1]] = shape[i]
+    ys = []
+    for _ in range(int(4.5 * 2 * math.pi / omega / model.opt.timestep)):
+        mujoco.mj_step(model, data)
+        ys.append(data.xpos[tip][1])
+    ys = np.array(ys)
+    peaks = [ys[k] for k in range(1, len(ys) - 1) if ys[k] > ys[k - 1] and ys[k] >= ys[k + 1] and ys[k] > 0]
+    assert len(peaks) >= 3
+    decrement = np.log(peaks[0] / peaks[-1]) / (len(peaks) - 1)
+    assert 2 * decrement / (2 * math.pi) == pytest.approx(eta, rel=0.15)
