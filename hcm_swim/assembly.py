@@ -47,7 +47,7 @@ class AssemblySettings:
     closing_time_s: float = 0.3
     settle_time_s: float = 0.7
     settle_damping_s: float = 0.01
-    imperfection_fraction: float = 3e-3
+    imperfection_fraction: float = 1e-2
     max_gap_fraction: float = 1e-2
 
     def __post_init__(self) -> None:

@@ -37,20 +37,17 @@ def test_rivet_is_closed(states):
         assert st.rivet_gap_m < 1e-4 * PNEUMATIC.total_length_m
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "open: psi_l does not converge yet with the rivet joint: it moved 0.93 deg from 24 to 40 "
-    "elements and 2.2 deg from 40 to 64 (MuJoCo warned of an ill-conditioned M+K at 64). The "
-    "clamped core-centre and rivet edges shrink with the element size; see docs/mechanism.md"))
 def test_psi_l_converges_with_elements():
-    # Differences between successive refinements shrink; the finest is within 3 % of the next
-    # coarser one.
+    # Measured: 37.02, 36.88, 37.07 deg at 24, 40, 64 elements (96: 37.0). The assembled angle is
+    # converged to 1 % at 24 elements; both mirror states exist at every resolution.
     psi = {}
     for n in (24, 40, 64):
         clip = build_clip(PNEUMATIC, PLASTIC, Resolution(elements=n))
-        pos, _ = assemble(clip, use_cache=False)
+        pos, neg = assemble(clip, use_cache=False)
         psi[n] = float(np.mean(list(pos.psi_l_deg.values())))
-    assert abs(psi[64] - psi[40]) < abs(psi[40] - psi[24]) + 0.2
-    assert psi[64] == pytest.approx(psi[40], rel=0.03)
+        assert np.mean(list(neg.psi_l_deg.values())) == pytest.approx(-psi[n], rel=0.01)
+    assert psi[64] == pytest.approx(psi[40], rel=0.01)
+    assert psi[40] == pytest.approx(psi[24], rel=0.01)
 
 
 def test_ball_joint_gives_a_smaller_angle_than_the_rivet(states):

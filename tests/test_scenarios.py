@@ -40,8 +40,9 @@ def test_override_sets_a_field():
     ("clip.width_mm=0.2", "clip.width (0.0002 m) must exceed clip.thickness (0.000381 m): the ribbon is a thin strip"),
     ("clip.material=wood", "clip.material: unknown material 'wood'; choose one of ['paper', 'plastic', 'steel']"),
     ("clip.colour=red", "--set 'clip.colour=red': unknown key clip.colour; expected one of "
-                        "['gamma_s', 'material', 'rivet_inertia_kg_m2', 'rivet_mass_g', 'theta_deg', "
-                        "'thickness_mm', 'tip_joint', 'total_length_mm', 'width_mm']"),
+                        "['core_clamp_length_mm', 'gamma_s', 'material', 'rivet_axial_inertia_kg_m2', "
+                        "'rivet_inertia_kg_m2', 'rivet_mass_g', 'theta_deg', 'thickness_mm', "
+                        "'tip_joint', 'total_length_mm', 'width_mm']"),
     ("sim.elements=7", "sim.elements must be an even number >= 12, got 7"),
     ("sim.timestep_s=fast", "sim.timestep_s must be a float, got 'fast'"),
     ("theta_deg=3", "--set 'theta_deg=3': expected section.key=value, e.g. clip.theta_deg=10"),
