@@ -136,9 +136,8 @@ def _assemble_side(clip: ClipModel, settings: AssemblySettings, side: int) -> As
         raise RuntimeError(
             f"assembly did not close the rivet: gap {gap * 1e3:.3f} mm of {flat_gap * 1e3:.2f} mm "
             "(hint: a longer assembly.closing_time_s or a smaller sim.timestep_s)")
-    # The imperfection's own energy is tiny but not zero: start the meter from the flat state by
-    # subtracting nothing; U(flat) = 0 and the imperfection is inside the integrated path except
-    # for its initial offset, which is O(imperfection^2) and negligible.
+    # The meter starts at U = 0 from the imperfect flat state; the imperfection's own energy is
+    # O(imperfection^2) (~1e-4 of U_eq here) and left out.
     data.qvel[:] = 0.0  # start at rest; the settle phase has removed the transient
     energy = meter.sync()
     state = np.empty(mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_INTEGRATION))

@@ -1,14 +1,15 @@
-"""The mechanism experiment: assemble, settle, snap by turning the core, measure.
+"""The mechanism experiment: assemble, settle, snap by pushing the core end, measure.
 
 The snap is triggered the way the paper describes it, by a point displacement at the core end:
-with the core centre held (the theory's clamp), the out-of-plane (y) positions of the two ends
-of the core segment (the kinks) are driven at a constant, slow speed (x and z stay free), towards the side opposite
-the clip's bulge (Fig. 1F loads the clip over ~5 s; |psi_l| first grows, then the clip snaps).
-Turning the core about its own axis is not a trigger for a free clip: it only rotates it rigidly.
-When the tip angle has changed sign and the clip has settled, the pusher returns to zero and is
-released; a bistable clip stays in its new state. Along the quasi-static ramp the stored elastic energy rises to a maximum just
-before the snap; the energy barrier is that maximum minus the assembled state's energy (the
-paper's definition: the difference between the maximum and minimum strain energy during a snap).
+with the core centre held (the theory's clamp), the out-of-plane (y) positions of the two ends of
+the core segment (the kinks) are driven at a constant, slow speed (x and z stay free), towards the
+side opposite the clip's bulge (Fig. 1F loads the clip over ~5 s, then the clip snaps). Turning
+the core about its own axis is no trigger for a free clip: it only rotates it rigidly (measured).
+When the tip angle has changed sign and the clip has settled, the core ends are brought back and
+let go; a bistable clip stays in its new state. Along the slow push the stored elastic energy
+rises to a maximum before the snap; the energy barrier is that maximum minus the assembled
+state's energy (the paper's definition: the difference between the maximum and minimum strain
+energy during a snap).
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ class SnapSettings:
     """The core-rotation trigger.
 
     Attributes:
-      push_speed_m_s: speed of the core-end pusher [m/s]; slow against the snap.
+      push_speed_m_s: speed of the driven core ends [m/s]; slow against the snap.
       max_push_m: give up (no snap) beyond this push [m].
       settle_time_s: simulated time after the snap before the core is turned back [s].
       release_time_s: time to turn the core back to zero, then hold [s].
@@ -160,7 +161,10 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dic
         energies.append(meter.energy_j)
         if snapped_at is None and np.sign(psi) != np.sign(psi0):
             snapped_at = data.time
-    # Release: bring the pusher back to zero, let go of the core ends, and hold.
+    # Energies lag one step (see ElasticEnergyMeter): energies[k] belongs to the state before
+    # step k; close the last step so that each energy sits on its own time.
+    energy = np.r_[np.asarray(energies)[1:], meter.sync()] if energies else np.zeros(0)
+    # Release: bring the core ends back to their start, let go of them, and hold.
     push_end = push
     release_steps = round(settings.release_time_s / dt)
     for i in range(release_steps):
@@ -172,8 +176,5 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dic
     for _ in range(release_steps):
         meter.step("release")
     released = float(np.mean(list(clip.tip_angles_deg(data).values())))
-    # Energies lag one step (see ElasticEnergyMeter): shift them onto their own times.
-    e = np.asarray(energies)
-    energy = np.r_[start.elastic_energy_j, e[1:]] if e.size else e
     return {"t": np.asarray(times), "psi": np.asarray(psis), "push": np.asarray(pushes),
             "energy": energy, "psi_released": released}

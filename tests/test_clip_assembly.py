@@ -94,3 +94,16 @@ def test_shipped_models_step_without_warnings(path):
 
 def test_models_are_shipped():
     assert MODELS, "models/ holds no MJCF"
+
+
+def test_mechanism_snaps_and_stays_flipped():
+    # The whole mechanism run on the pneumatic body (24 elements to keep it short): the core-end
+    # push snaps the clip, which stays in its mirror state when let go; the barrier is positive.
+    from hcm_swim import run_mechanism_scenario
+
+    summary = run_mechanism_scenario("hcm_pneumatic_body", ["sim.elements=24"], use_cache=False).summary()
+    assert summary["bistable"] is True
+    assert summary["psi_l_mirror_deg"] == pytest.approx(-summary["psi_l_deg"], rel=0.01)
+    assert 0 < summary["snap_time_s"] < 1.0
+    assert summary["peak_tip_speed_deg_s"] > 100
+    assert summary["u_barr_j"] > 0
