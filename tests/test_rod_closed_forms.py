@@ -45,26 +45,32 @@ def test_cantilever_tip_deflection_converges_first_order():
     assert abs(fine) < abs(coarse) / 1.8  # first order: halving l_e halves the error
 
 
-def _frequency_error(n):
-    model = build_strip(L, H, T, PLASTIC, n, timestep_s=2e-5)
+OMEGA_1 = 1.8751**2 * math.sqrt(EI / (PLASTIC.density_kg_m3 * SECTION.area_m2 * L**4))
+
+
+def _free_vibration(n, periods, damping_s=0.0):
+    """Tip lateral trace after release from the static cantilever curve (close to mode 1)."""
+    model = build_strip(L, H, T, PLASTIC, n, timestep_s=2e-5, damping_s=damping_s)
     data = mujoco.MjData(model)
     tip = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{n}")
-    # Release from the static cantilever curve (close to the first mode), no damping.
     x = np.linspace(0, L, n + 1)
     shape = (x / L) ** 2 * (3 - x / L) / 2 * 1e-3
     for i in range(2, n + 1):
         body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{i}")
         data.qpos[model.jnt_qposadr[model.body_jntadr[body] + 1]] = shape[i]
-    omega = 1.8751**2 * math.sqrt(EI / (PLASTIC.density_kg_m3 * SECTION.area_m2 * L**4))
     ys, ts = [], []
-    for _ in range(int(2.5 * 2 * math.pi / omega / model.opt.timestep)):
+    for _ in range(int(periods * 2 * math.pi / OMEGA_1 / model.opt.timestep)):
         mujoco.mj_step(model, data)
         ys.append(data.xpos[tip][1])
         ts.append(data.time)
-    ys, ts = np.array(ys), np.array(ts)
+    return np.array(ts), np.array(ys)
+
+
+def _frequency_error(n):
+    ts, ys = _free_vibration(n, 2.5)
     up = np.flatnonzero((ys[:-1] < 0) & (ys[1:] >= 0))
     assert len(up) >= 2
-    return 2 * math.pi / np.mean(np.diff(ts[up])) / omega - 1.0
+    return 2 * math.pi / np.mean(np.diff(ts[up])) / OMEGA_1 - 1.0
 
 
 def test_first_natural_frequency_converges_first_order():
@@ -102,22 +108,8 @@ def test_material_damping_gives_the_loss_factor():
     # 15 %: the decay is read off four periods of a lumped 20-element rod.
     from hcm_swim.clip_model import flex_damping_for_loss_factor
 
-    n, eta = 20, 0.05
-    omega = 1.8751**2 * math.sqrt(EI / (PLASTIC.density_kg_m3 * SECTION.area_m2 * L**4))
-    beta = flex_damping_for_loss_factor(eta, omega, H, T)
-    model = build_strip(L, H, T, PLASTIC, n, timestep_s=2e-5, damping_s=beta)
-    data = mujoco.MjData(model)
-    tip = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{n}")
-    x = np.linspace(0, L, n + 1)
-    shape = (x / L) ** 2 * (3 - x / L) / 2 * 1e-3
-    for i in range(2, n + 1):
-        body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{i}")
-        data.qpos[model.jnt_qposadr[model.body_jntadr[body] + 1]] = shape[i]
-    ys = []
-    for _ in range(int(4.5 * 2 * math.pi / omega / model.opt.timestep)):
-        mujoco.mj_step(model, data)
-        ys.append(data.xpos[tip][1])
-    ys = np.array(ys)
+    eta = 0.05
+    _, ys = _free_vibration(20, 4.5, flex_damping_for_loss_factor(eta, OMEGA_1, H, T))
     peaks = [ys[k] for k in range(1, len(ys) - 1) if ys[k] > ys[k - 1] and ys[k] >= ys[k + 1] and ys[k] > 0]
     assert len(peaks) >= 3
     decrement = np.log(peaks[0] / peaks[-1]) / (len(peaks) - 1)
