@@ -114,3 +114,20 @@ def test_material_damping_gives_the_loss_factor():
     assert len(peaks) >= 3
     decrement = np.log(peaks[0] / peaks[-1]) / (len(peaks) - 1)
     assert 2 * decrement / (2 * math.pi) == pytest.approx(eta, rel=0.15)
+
+
+def test_torsional_stiffness():
+    # A torque T on the last edge's twist joint twists the free end by T L_t / (G J), with J the
+    # Saint-Venant constant of the thin rectangle (Roark). The twist acts over the n - 1 unclamped
+    # edges, L_t = L - l_e (the clamped first edge does not twist). Measured: 0.0 %; 1 % allowed.
+    n = 20
+    model = build_strip(L, H, T, PLASTIC, n, timestep_s=1e-3, damping_s=2e-3)
+    data = mujoco.MjData(model)
+    joint = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "strip_twist")
+    gj = PLASTIC.shear_modulus_pa * SECTION.torsion_constant_m4
+    torque = 1e-4
+    for _ in range(5000):
+        data.qfrc_applied[model.jnt_dofadr[joint]] = torque
+        mujoco.mj_step(model, data)
+    twist = data.qpos[model.jnt_qposadr[joint]]
+    assert twist == pytest.approx(torque * (L - L / n) / gj, rel=0.01)
