@@ -6,14 +6,18 @@ import dataclasses
 
 import numpy as np
 
+ONSET_FRACTION = 0.1  # of the peak tip speed: where the snap's fast motion is taken to start
+
 
 @dataclasses.dataclass(frozen=True)
 class SnapMeasure:
     """The snap-through of the tip angle.
 
     snap_time_s is the time the tip angle takes to cover the middle 80 % (10 % to 90 %) of its
-    jump, from its value when the motion starts (speed first above 5 % of peak, before the peak)
-    to the first extremum on the far side; peak_speed_deg_s is the largest |d psi / dt|.
+    jump, from its value when the fast motion starts (walking back from the peak speed, the last
+    sample whose speed is below ONSET_FRACTION of the peak) to the first extremum on the far side;
+    peak_speed_deg_s is the largest |d psi / dt|. The slow, trigger-driven drift before a snap
+    reaches ~7 % of the peak speed at fine steps and is excluded by the 10 % threshold.
     """
 
     snapped: bool
@@ -44,7 +48,7 @@ def measure_snap(time_s: np.ndarray, psi_deg: np.ndarray) -> SnapMeasure:
     k_peak = start + int(np.argmax(np.abs(speed[swing])))
     peak = float(np.abs(speed[k_peak]))
     onset = k_peak
-    while onset > start and abs(speed[onset]) > 0.05 * peak:
+    while onset > start and abs(speed[onset]) > ONSET_FRACTION * peak:
         onset -= 1
     psi0, psi1 = psi_deg[onset], psi_deg[end]
     jump = psi1 - psi0

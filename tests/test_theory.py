@@ -76,3 +76,4 @@ def test_design_map_grows_with_closing_angle():
     assert m.psi_l_deg.shape == (2, 4)
     assert np.all(np.diff(m.psi_l_deg, axis=1) > 0)  # larger theta, larger closing angle
     assert np.all(np.diff(m.u_barr_dimensionless, axis=1) > 0)
+
