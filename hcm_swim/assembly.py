@@ -20,6 +20,7 @@ import json
 import math
 import os
 import pathlib
+import sys
 import tempfile
 
 import mujoco
@@ -28,7 +29,6 @@ import numpy as np
 from hcm_swim import stepping
 from hcm_swim.clip_model import HALVES, ClipModel
 
-ASSEMBLY_VERSION = 1  # bump when the procedure changes, to invalidate caches
 
 
 @dataclasses.dataclass(frozen=True)
@@ -89,9 +89,20 @@ def cache_key(clip: ClipModel, settings: AssemblySettings) -> str:
         "options": dataclasses.asdict(clip.options),
         "settings": dataclasses.asdict(settings),
         "mujoco": mujoco.__version__,
-        "version": ASSEMBLY_VERSION,
+        "code": _code_fingerprint(),
     }
     return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()[:20]
+
+
+def _code_fingerprint() -> str:
+    """Hash of the sources that decide an assembled state, so that a code change invalidates the
+    cache without anyone having to remember to bump a version."""
+    from hcm_swim import clip_model, geometry, materials, stepping
+
+    digest = hashlib.sha256()
+    for module in (clip_model, geometry, materials, stepping, sys.modules[__name__]):
+        digest.update(pathlib.Path(module.__file__).read_bytes())
+    return digest.hexdigest()[:16]
 
 
 def assemble(clip: ClipModel, settings: AssemblySettings = AssemblySettings(),
@@ -137,7 +148,7 @@ def _assemble_side(clip: ClipModel, settings: AssemblySettings, side: int) -> As
             f"assembly did not close the rivet: gap {gap * 1e3:.3f} mm of {flat_gap * 1e3:.2f} mm "
             "(hint: a longer assembly.closing_time_s or a smaller sim.timestep_s)")
     # The meter starts at U = 0 from the imperfect flat state; the imperfection's own energy is
-    # O(imperfection^2) (~1e-4 of U_eq here) and left out.
+    # O(imperfection^2) (~3e-4 of U_eq for the pneumatic body) and left out.
     data.qvel[:] = 0.0  # start at rest; the settle phase has removed the transient
     energy = meter.sync()
     state = np.empty(mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_INTEGRATION))

@@ -7,8 +7,8 @@ closes the rivet joint between the two tips (see ``assembly.py``).
 
 Rivet joint (``tip_joint = "rivet"``, default). A rivet through the two overlapping tips holds the
 sheets face to face and lets them turn about the rivet axis (the common sheet normal) only. Each
-tip's last edge is clamped to its own rivet body: ``rivet_pos`` (free joint) and ``rivet_neg``, its
-child, joined by a hinge about the sheet normal (``rivet_hinge``) and three slides whose joint
+tip's last edge is clamped to its own rivet body: ``rivet_pos`` (three slides and three hinges) and
+``rivet_neg``, its child, joined by a hinge about the sheet normal (``rivet_hinge``) and three slides whose joint
 equalities (``rivet_x/y/z``) are driven from the flat offset to zero during assembly. The flexcomp
 cannot attach one rod to two bodies, so the tip vertices of the expanded raw flex are re-assigned
 to the rivet bodies in the spec.
@@ -39,6 +39,10 @@ from hcm_swim.geometry import RectangularSection, RibbonGeometry
 from hcm_swim.materials import Material
 
 HALVES = (("arm_pos", 1), ("arm_neg", -1))  # flexcomp name, side (sign of z)
+
+# Equality constraints that must hold (rod edges, rivet, drives): MuJoCo's largest impedance. With
+# 0.99-0.999 the closing load shortened the rod edges by 7-13 % instead of buckling the clip.
+STIFF_SOLIMP = (0.9999, 0.9999, 0.001)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -78,9 +82,13 @@ class ClipOptions:
       rivet_mass_kg: mass of the rivet (split between the two rivet bodies) [kg]. A 2-3 mm
         aluminium or steel tubular rivet weighs 0.05-0.2 g.
       rivet_inertia_kg_m2: rotational inertia of each rivet body [kg m^2]. A real rivet has
-        ~1e-10; the clamped rod edges make such a body numerically stiff, so 1e-7 (still < 5 % of
-        an arm's rotational inertia about its tip) is the floor the Newton solver handles
-        (docs/mechanism.md gives the sensitivity).
+        ~1e-10; the clamped rod edges make such a body numerically stiff and the first Newton
+        step diverges below ~3e-7 (plastic) or ~1e-5 (steel). The default 1e-6 is comparable to an
+        arm's rotational inertia about its tip and slows the snap (docs/mechanism.md measures it).
+      rivet_axial_inertia_kg_m2: armature of the rotations about the rivet axis [kg m^2] (the
+        in-plane rotation of the tips, resisted by the ribbons' stiff in-plane bending).
+      core_clamp_length_m: length of the clamped first edge at the core centre [m]; None makes it
+        an ordinary core element. psi_l hardly depends on it (docs/mechanism.md).
       gravity: apply gravity (off for the in-air mechanism tests, where the paper's clips are
         held and the ribbon's sag is not part of the comparison).
     """
@@ -213,13 +221,12 @@ def build_clip(geometry: RibbonGeometry, material: Material,
     # The core-end equalities name the kink vertices' y slides, which flexcomp leaves unnamed:
     # parse once without them, name the joints, then add the equalities.
     spec = mujoco.MjSpec.from_string(xml)
-    core_n = _core_elements(polylines)
     for name, _side in HALVES:
         joint = f"core_end_{name[4:]}_y"
         spec.body(f"{name}_{core_n}").joints[1].name = joint  # slides x, y, z
         spec.add_equality(name=f"core_end_{name[4:]}", type=mujoco.mjtEq.mjEQ_JOINT,
                           objtype=mujoco.mjtObj.mjOBJ_JOINT, name1=joint, active=False,
-                          solref=[2 * resolution.timestep_s, 1.0], solimp=[0.9999, 0.9999, 0.001, 0.5, 2.0])
+                          solref=[2 * resolution.timestep_s, 1.0], solimp=[*STIFF_SOLIMP, 0.5, 2.0])
     _lump_masses(spec, geometry, material, polylines, options)
     tip_pos, tip_neg = polylines["arm_pos"][-1], polylines["arm_neg"][-1]
     if options.tip_joint == "rivet":
@@ -254,14 +261,13 @@ def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.E
     # The core is held by a stiff drive (a servo horn and its holder): its inertia only has to be
     # large enough for the solver; 1e-7 kg m^2 made the clamped rods diverge at the first step.
     ET.SubElement(core, "inertial", pos="0 0 0", mass="0.05", diaginertia="1e-4 1e-4 1e-4")
-    section = RectangularSection(geometry.width_m, geometry.thickness_m)
     for name, _side in HALVES:
         n = len(polylines[name])
         pins = [0, 1] + ([n - 2, n - 1] if options.tip_joint == "rivet" else [])
         _add_rod(core, name, polylines[name], geometry.width_m, geometry.thickness_m, material, beta, dt, pins)
     equality = ET.SubElement(root, "equality")
     ET.SubElement(equality, "joint", name="core_drive", joint1="core_rotation",
-                  solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
+                  solref=_fmt([2 * dt, 1]), solimp=_fmt(STIFF_SOLIMP))
     tip_pos, tip_neg = polylines["arm_pos"][-1], polylines["arm_neg"][-1]
     if options.tip_joint == "rivet":
         m_r = options.rivet_mass_kg / 2
@@ -285,11 +291,11 @@ def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.E
         ET.SubElement(rn, "inertial", pos="0 0 0", mass=_fmt([m_r]), diaginertia=_fmt(i_r))
         for axis in "xyz":
             ET.SubElement(equality, "joint", name=f"rivet_{axis}", joint1=f"rivet_{axis}",
-                          solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
+                          solref=_fmt([2 * dt, 1]), solimp=_fmt(STIFF_SOLIMP))
     else:
         n = len(polylines["arm_pos"])
         ET.SubElement(equality, "connect", name="rivet", body1=f"arm_pos_{n - 1}", body2=f"arm_neg_{n - 1}",
-                      anchor="0 0 0", solref=_fmt([2 * dt, 1]), solimp="0.9999 0.9999 0.001")
+                      anchor="0 0 0", solref=_fmt([2 * dt, 1]), solimp=_fmt(STIFF_SOLIMP))
     return root
 
 
@@ -302,8 +308,8 @@ def _add_rod(parent: ET.Element, name: str, points: np.ndarray, width_m: float, 
     fc = ET.SubElement(parent, "flexcomp", name=name, type="direct", dim="1", point=_fmt(points),
                        element=" ".join(f"{i} {i + 1}" for i in range(n - 1)),
                        mass=_fmt([rho_a * length]), rgba="0.9 0.45 0.55 1")
-    # Inextensible edges; stiff soft constraint (the default solref let the rod stretch ~4 %).
-    ET.SubElement(fc, "edge", equality="true", solref=_fmt([2 * timestep_s, 1]), solimp="0.9999 0.9999 0.001")
+    # Inextensible edges: the stiffest soft constraint MuJoCo allows (see STIFF_SOLIMP).
+    ET.SubElement(fc, "edge", equality="true", solref=_fmt([2 * timestep_s, 1]), solimp=_fmt(STIFF_SOLIMP))
     # sectionsize is (thin, wide) half sizes: the wide side stays in the rod's x-z plane.
     ET.SubElement(fc, "elasticity", young=_fmt([material.young_pa]), poisson=_fmt([material.poisson]),
                   damping=_fmt([damping_s]), section="box", sectionsize=_fmt([thickness_m / 2, width_m / 2]))
@@ -335,12 +341,6 @@ def build_strip(length_m: float, width_m: float, thickness_m: float, material: M
         body.mass = rho_a * edge * (0.5 if i == elements else 1.0)
         body.inertia = [1e-12] * 3
     return spec.compile()
-
-
-def _core_elements(polylines) -> int:
-    """Index of the kink vertex: the first vertex off the z axis, minus one."""
-    pts = polylines["arm_pos"]
-    return int(np.flatnonzero(np.abs(pts[:, 0]) > 0)[0]) - 1
 
 
 def _lump_masses(spec, geometry, material, polylines, options) -> None:

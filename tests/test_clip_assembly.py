@@ -107,3 +107,16 @@ def test_mechanism_snaps_and_stays_flipped():
     assert 0 < summary["snap_time_s"] < 1.0
     assert summary["peak_tip_speed_deg_s"] > 100
     assert summary["u_barr_j"] > 0
+
+
+def test_assembled_states_are_cached_and_reloaded(tmp_path, monkeypatch):
+    # The second call loads the cache (identical state vectors); the cache file is complete.
+    monkeypatch.setenv("HCM_SWIM_CACHE", str(tmp_path))
+    clip = build_clip(PNEUMATIC, PLASTIC, Resolution(elements=24))
+    first = assemble(clip)
+    files = list(tmp_path.glob("assembled-*.npz"))
+    assert len(files) == 1
+    second = assemble(build_clip(PNEUMATIC, PLASTIC, Resolution(elements=24)))
+    for a, b in zip(first, second):
+        np.testing.assert_array_equal(a.state, b.state)
+        assert a.psi_l_deg == b.psi_l_deg
