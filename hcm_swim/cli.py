@@ -8,10 +8,12 @@ import math
 import sys
 
 import mujoco
+import numpy as np
 
 from hcm_swim.api import run_mechanism_scenario, scenario_theory
 from hcm_swim.scenario import MechanismScenario, ScenarioError, load_scenario
 from hcm_swim.stepping import SimulationDiverged
+from hcm_swim.theory import design_map
 
 # Values the paper quotes, for the side-by-side table (hcm-paper.md, Eq. 1 and 3, Fig. 1F).
 PAPER = {
@@ -47,18 +49,39 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
         if name == "mechanism":
             p.add_argument("--no-cache", action="store_true", help="re-assemble instead of using the cache")
+        else:
+            p.add_argument("--map", action="store_true",
+                           help="also print the design maps of psi_l and U_barr L1/EI over theta and "
+                                "gamma_s (paper Fig. 2C/F) for the scenario's material")
         p.set_defaults(func=func)
     return parser
 
 
+MAP_THETA_DEG = np.arange(-30.0, 31.0, 5.0)
+MAP_GAMMA_S = np.array([1.5, 2.0, 3.0, 4.0, 6.0, 8.0])
+
+
 def _theory(scenario: MechanismScenario, args) -> int:
     result = scenario_theory(scenario).as_dict()
+    grid = design_map(MAP_THETA_DEG, MAP_GAMMA_S, scenario.material) if args.map else None
     if args.json:
-        print(json.dumps({"scenario": scenario.name, **result}, indent=2))
+        out = {"scenario": scenario.name, **result}
+        if grid is not None:
+            out["design_map"] = {"theta_deg": grid.theta_deg.tolist(), "gamma_s": grid.gamma_s.tolist(),
+                                 "psi_l_deg": grid.psi_l_deg.tolist(),
+                                 "u_barr_dimensionless": grid.u_barr_dimensionless.tolist()}
+        print(json.dumps(out, indent=2))
         return 0
     print(f"theory for {scenario.name}")
     for key, value in result.items():
         print(f"  {key:30s} {_fmt(value)}")
+    if grid is not None:
+        for label, values in (("psi_l [deg]", grid.psi_l_deg),
+                              ("U_barr L1/EI [-]", grid.u_barr_dimensionless)):
+            print(f"\n{label} (0 = not bistable); rows gamma_s, columns theta [deg]")
+            print("  gamma_s " + "".join(f"{t:7.0f}" for t in grid.theta_deg))
+            for g, row in zip(grid.gamma_s, values):
+                print(f"  {g:7.1f} " + "".join(f"{v:7.2f}" for v in row))
     return 0
 
 

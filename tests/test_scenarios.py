@@ -2,6 +2,7 @@
 
 import pathlib
 
+import numpy as np
 import pytest
 
 from hcm_swim import ScenarioError, load_scenario
@@ -91,3 +92,14 @@ def test_non_bistable_geometry_is_a_result_not_a_crash(capsys):
     assert main(["mechanism", "hcm_servo_body", "--set", "clip.theta_deg=-40", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["bistable"] is False and out["closing_angle_deg"] < 0
+
+
+def test_cli_theory_design_map(capsys):
+    import json
+    assert main(["theory", "snap_plastic", "--map", "--json"]) == 0
+    grid = json.loads(capsys.readouterr().out)["design_map"]
+    psi = np.array(grid["psi_l_deg"])
+    assert psi.shape == (len(grid["gamma_s"]), len(grid["theta_deg"]))
+    # Not bistable (0) exactly where the closing angle asin(1/gamma_s) + theta is <= 0.
+    closing = np.degrees(np.arcsin(1 / np.array(grid["gamma_s"])))[:, None] + np.array(grid["theta_deg"])[None, :]
+    assert np.array_equal(psi == 0, closing <= 0)
