@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import math
 import sys
 
@@ -27,6 +28,12 @@ PAPER = {
 def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
+    # MuJoCo prints its warnings to stderr; the run detects the fatal ones itself (stepping.py)
+    # and reports them in one line, so the command line keeps them in the log only.
+    logger = logging.getLogger("hcm_swim.mujoco")
+    logger.addHandler(logging.NullHandler())
+    logger.propagate = False
+    mujoco.set_mju_user_warning(lambda message: logger.warning(message))
     try:
         scenario = load_scenario(args.scenario, args.overrides)
         return args.func(scenario, args)

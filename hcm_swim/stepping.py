@@ -19,12 +19,13 @@ _FATAL_WARNINGS = (
 
 def step(model: mujoco.MjModel, data: mujoco.MjData, phase: str) -> None:
     """One mj_step; raises SimulationDiverged naming the phase, time and a hint."""
+    time_s = data.time  # the failing step's start; MuJoCo resets data.time when it detects instability
     mujoco.mj_step(model, data)
     bad = [w for w in _FATAL_WARNINGS if data.warning[w].number]
     if bad or not np.isfinite(data.qpos).all():
         names = ", ".join(mujoco.mjtWarning(w).name for w in bad) or "non-finite qpos"
         raise SimulationDiverged(
-            f"simulation diverged during {phase} at t = {data.time:.4f} s ({names}); "
+            f"simulation diverged during {phase} at t = {time_s:.4f} s ({names}); "
             f"hint: halve sim.timestep_s (now {model.opt.timestep:g} s) or raise sim.solver_iterations")
 
 

@@ -103,3 +103,13 @@ def test_cli_theory_design_map(capsys):
     # Not bistable (0) exactly where the closing angle asin(1/gamma_s) + theta is <= 0.
     closing = np.degrees(np.arcsin(1 / np.array(grid["gamma_s"])))[:, None] + np.array(grid["theta_deg"])[None, :]
     assert np.array_equal(psi == 0, closing <= 0)
+
+
+def test_divergence_is_one_clear_error(capsys):
+    # A 10 ms step is far too coarse for the servo body's clip: the run must stop with one line that
+    # names the phase, the time and a remedy, not return numbers.
+    assert main(["mechanism", "hcm_servo_body", "--set", "sim.timestep_s=0.01", "--no-cache"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert err[0].startswith("hcm-swim: error: simulation diverged during assembly at t = ")
+    assert err[0].endswith("(mjWARN_BADQACC); hint: halve sim.timestep_s (now 0.01 s) or raise sim.solver_iterations")
