@@ -140,6 +140,10 @@ class ClipModel:
         return {k: math.degrees(math.asin(float(np.clip(t[1], -1, 1))))
                 for k, t in self.tip_tangents(data).items()}
 
+    def mean_tip_angle_deg(self, data: mujoco.MjData) -> float:
+        """psi_l of the clip: the mean of the two halves' tip angles [deg]."""
+        return float(np.mean(list(self.tip_angles_deg(data).values())))
+
     def vertices(self, data: mujoco.MjData, half: str) -> np.ndarray:
         f = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_FLEX, half)
         adr, num = self.model.flex_vertadr[f], self.model.flex_vertnum[f]
@@ -159,6 +163,11 @@ class ClipModel:
         """Names of the vertex bodies at the two kinks (the ends of the core segment)."""
         core_n, _ = split_elements(self.geometry, self.resolution.elements)
         return tuple(f"{name}_{core_n}" for name, _ in HALVES)
+
+    def set_core_ends_held(self, data: mujoco.MjData, held: bool) -> None:
+        """Turns the core-end (kink) y drives on or off."""
+        for name in ("core_end_pos", "core_end_neg"):
+            data.eq_active[self.model.equality(name).id] = held
 
     def set_core_end_targets(self, y_m: tuple[float, float]) -> None:
         """Targets of the two core-end (kink) y slides [m], world y of each kink."""

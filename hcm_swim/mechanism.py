@@ -31,13 +31,14 @@ from hcm_swim.theory import TheoryResult, theory
 
 @dataclasses.dataclass(frozen=True)
 class SnapSettings:
-    """The core-rotation trigger.
+    """The core-end push that triggers the snap.
 
     Attributes:
       push_speed_m_s: speed of the driven core ends [m/s]; slow against the snap.
       max_push_m: give up (no snap) beyond this push [m].
-      settle_time_s: simulated time after the snap before the core is turned back [s].
-      release_time_s: time to turn the core back to zero, then hold [s].
+      settle_time_s: simulated time after the snap before the core ends are brought back [s].
+      release_time_s: time to bring the core ends back to their start, then again to hold the
+        clip after letting go of them [s].
     """
 
     push_speed_m_s: float = 0.005
@@ -65,6 +66,7 @@ class MechanismResult:
     u_barr_j: float
     critical_push_m: float
     wall_time_s: float
+    core_half_length_m: float  # L1, for the dimensionless barrier U_barr L1 / (E I_eta)
     time_s: np.ndarray = dataclasses.field(repr=False, default_factory=lambda: np.zeros(0))
     psi_deg: np.ndarray = dataclasses.field(repr=False, default_factory=lambda: np.zeros(0))
     push_m: np.ndarray = dataclasses.field(repr=False, default_factory=lambda: np.zeros(0))
@@ -89,39 +91,37 @@ class MechanismResult:
             "critical_push_mm": self.critical_push_m * 1e3 if ok else None,
             "u_barr_j": self.u_barr_j if ok else None,
             "u_barr_theory_j": th.u_barr_j,
-            "u_barr_dimensionless": (self.u_barr_j * self._l1 / ei) if ok else None,
+            "u_barr_dimensionless": (self.u_barr_j * self.core_half_length_m / ei) if ok else None,
             "u_barr_dimensionless_theory": th.u_barr_dimensionless,
             "closing_angle_deg": th.closing_angle_deg,
             "wall_time_s": self.wall_time_s,
         }
 
-    _l1: float = dataclasses.field(default=0.0, repr=False)
-
 
 def run_mechanism(geometry: RibbonGeometry, material: Material, resolution: Resolution = Resolution(),
                   options: ClipOptions = ClipOptions(), assembly: AssemblySettings = AssemblySettings(),
                   snap: SnapSettings = SnapSettings(), use_cache: bool = True) -> MechanismResult:
-    """Assembles (or loads) the clip, snaps it by turning the core, and measures it."""
+    """Assembles (or loads) the clip, snaps it by pushing the core end, and measures it."""
     t_wall = time.perf_counter()
     th = theory(geometry, material)
     if not geometry.is_closable:
         return MechanismResult(th, False, 0.0, 0.0, 0.0, 0.0, None, float("nan"), float("nan"),
-                               time.perf_counter() - t_wall, _l1=geometry.core_half_length_m)
+                               time.perf_counter() - t_wall, geometry.core_half_length_m)
     clip = build_clip(geometry, material, resolution, options)
     pos, neg = assemble(clip, assembly, use_cache=use_cache)
     record = _snap(clip, pos, snap)
     measure = metrics.measure_snap(record["t"], record["psi"])
     bistable = bool(abs(_psi(pos)) > 1.0 and np.sign(_psi(pos)) == -np.sign(_psi(neg))
                     and measure.snapped and np.sign(record["psi_released"]) == -np.sign(_psi(pos)))
-    u_barr, beta_crit = float("nan"), float("nan")
+    u_barr, push_crit = float("nan"), float("nan")
     if measure.snapped:
         before = record["t"] <= measure.onset_time_s
         u_barr = float(np.max(record["energy"][before]) - pos.elastic_energy_j)
-        beta_crit = float(np.interp(measure.onset_time_s, record["t"], record["push"]))
+        push_crit = float(np.interp(measure.onset_time_s, record["t"], record["push"]))
     return MechanismResult(th, bistable, _psi(pos), _psi(neg), pos.elastic_energy_j, neg.elastic_energy_j,
-                           measure, u_barr, abs(beta_crit), time.perf_counter() - t_wall,
-                           record["t"], record["psi"], record["push"], record["energy"],
-                           _l1=geometry.core_half_length_m)
+                           measure, u_barr, abs(push_crit), time.perf_counter() - t_wall,
+                           geometry.core_half_length_m, record["t"], record["psi"], record["push"],
+                           record["energy"])
 
 
 def _psi(state: AssembledState) -> float:
@@ -135,8 +135,7 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dic
     kinks = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, b) for b in clip.kink_bodies]
     y_start = tuple(float(data.xpos[k][1]) for k in kinks)
     clip.set_core_end_targets(y_start)
-    for eq_name in ("core_end_pos", "core_end_neg"):
-        data.eq_active[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, eq_name)] = 1
+    clip.set_core_ends_held(data, True)
     meter = stepping.ElasticEnergyMeter(m, data, start.elastic_energy_j)
     dt = m.opt.timestep
     psi0 = _psi(start)
@@ -154,7 +153,7 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dic
             break
         clip.set_core_end_targets(tuple(y + push for y in y_start))
         meter.step("snap")
-        psi = float(np.mean(list(clip.tip_angles_deg(data).values())))
+        psi = clip.mean_tip_angle_deg(data)
         times.append(data.time)
         psis.append(psi)
         pushes.append(push)
@@ -171,10 +170,9 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dic
         s = (i + 1) / release_steps
         clip.set_core_end_targets(tuple(y + push_end * (1.0 - s * s * (3.0 - 2.0 * s)) for y in y_start))
         meter.step("release")
-    for eq_name in ("core_end_pos", "core_end_neg"):
-        data.eq_active[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, eq_name)] = 0
+    clip.set_core_ends_held(data, False)
     for _ in range(release_steps):
         meter.step("release")
-    released = float(np.mean(list(clip.tip_angles_deg(data).values())))
+    released = clip.mean_tip_angle_deg(data)
     return {"t": np.asarray(times), "psi": np.asarray(psis), "push": np.asarray(pushes),
             "energy": energy, "psi_released": released}

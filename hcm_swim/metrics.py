@@ -54,12 +54,12 @@ def measure_snap(time_s: np.ndarray, psi_deg: np.ndarray) -> SnapMeasure:
     jump = psi1 - psi0
     frac = (psi_deg[onset:end + 1] - psi0) / jump
     t = time_s[onset:end + 1]
-    t10 = float(np.interp(0.1, frac, t)) if np.all(np.diff(frac) >= 0) else _first_cross(t, frac, 0.1)
-    t90 = float(np.interp(0.9, frac, t)) if np.all(np.diff(frac) >= 0) else _first_cross(t, frac, 0.9)
+    t10, t90 = _first_cross(t, frac, 0.1), _first_cross(t, frac, 0.9)
     return SnapMeasure(True, t90 - t10, peak, float(time_s[onset]), float(psi0), float(psi1))
 
 
 def _first_cross(t: np.ndarray, frac: np.ndarray, level: float) -> float:
+    """Time at which frac first reaches level, interpolated linearly between samples."""
     k = int(np.flatnonzero(frac >= level)[0])
     if k == 0:
         return float(t[0])
