@@ -6,12 +6,16 @@ import argparse
 import json
 import logging
 import math
+import pathlib
 import sys
 
 import mujoco
 import numpy as np
 
-from hcm_swim.api import run_mechanism_scenario, scenario_theory
+from hcm_swim.api import run_mechanism_scenario, run_trial_scenario, scenario_theory
+from hcm_swim.report import (REPRODUCE_SCENARIOS, format_reproduce, format_trial, reproduce_table, trial_record,
+                             write_json, write_trial)
+from hcm_swim.trial_scenario import load_trial_scenario
 from hcm_swim.scenario import MechanismScenario, ScenarioError, load_scenario
 from hcm_swim.stepping import SimulationDiverged
 from hcm_swim.theory import design_map
@@ -35,11 +39,15 @@ def main(argv: list[str] | None = None) -> int:
     logger.propagate = False
     mujoco.set_mju_user_warning(lambda message: logger.warning(message))
     try:
-        scenario = load_scenario(args.scenario, args.overrides)
-        return args.func(scenario, args)
+        if args.func in (_theory, _mechanism):
+            return args.func(load_scenario(args.scenario, args.overrides), args)
+        return args.func(args)
     except (ScenarioError, SimulationDiverged, RuntimeError) as err:
         print(f"hcm-swim: error: {err}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("hcm-swim: interrupted; nothing was written", file=sys.stderr)
+        return 130
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -61,7 +69,71 @@ def _parser() -> argparse.ArgumentParser:
                            help="also print the design maps of psi_l and U_barr L1/EI over theta and "
                                 "gamma_s (paper Fig. 2C/F) for the scenario's material")
         p.set_defaults(func=func)
+    p = sub.add_parser("trial", help="a speed trial of a fish scenario (paper Fig. 3 / Fig. 4)",
+                       description="Runs a speed trial: the fish starts at rest from its assembled state, "
+                                   "is driven, and its steady speed and tail kinematics are measured.")
+    p.add_argument("scenario", help="trial scenario TOML path, or a shipped name such as fig3_pneumatic_hcm")
+    p.add_argument("--duration", type=float, default=None, metavar="S", help="simulated time [s]")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                   help="override a scenario or fish field (repeatable), e.g. --set drive.frequency_hz=2")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    p.add_argument("--out", metavar="DIR", help="write result.json and timeseries.npz into DIR")
+    p.add_argument("--no-cache", action="store_true", help="re-assemble the clip instead of using the cache")
+    p.set_defaults(func=_trial)
+    p = sub.add_parser("reproduce", help="the paper's three speed trials against Fig. 3 and Fig. 4",
+                       description="Runs fig3_pneumatic_hcm, fig3_pneumatic_reference and fig4_servo and "
+                                   "prints simulated against paper speeds.")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    p.add_argument("--out", metavar="DIR", help="write reproduce.json and each trial's files into DIR")
+    p.add_argument("--duration", type=float, default=None, metavar="S",
+                   help="simulated time of every trial [s] (default: each scenario's)")
+    p.set_defaults(func=_reproduce)
     return parser
+
+
+def _progress(label: str, total_s: float, quiet: bool):
+    """A one-line progress report on a terminal; nothing when piped or with --json."""
+    if quiet or not sys.stderr.isatty():
+        return None
+
+    def report(sim_time_s: float) -> None:
+        print(f"\r{label}: {sim_time_s:6.2f} / {total_s:.2f} s simulated", end="", file=sys.stderr, flush=True)
+        if sim_time_s >= total_s - 1e-9:
+            print(file=sys.stderr)
+    return report
+
+
+def _trial(args) -> int:
+    scenario = load_trial_scenario(args.scenario, args.overrides, duration_s=args.duration)
+    result = run_trial_scenario(scenario, use_cache=not args.no_cache,
+                                progress=_progress(scenario.name, scenario.settings.duration_s, args.json))
+    record = trial_record(scenario, result)
+    if args.out:
+        write_trial(pathlib.Path(args.out), record, result)
+    if args.json:
+        print(json.dumps(record, indent=2))
+        return 0
+    print(format_trial(record))
+    return 0
+
+
+def _reproduce(args) -> int:
+    records = []
+    for name in REPRODUCE_SCENARIOS:
+        scenario = load_trial_scenario(name, duration_s=args.duration)
+        result = run_trial_scenario(scenario, progress=_progress(name, scenario.settings.duration_s, args.json))
+        record = trial_record(scenario, result)
+        records.append(record)
+        if args.out:
+            write_trial(pathlib.Path(args.out) / name, record, result)
+    table = reproduce_table(records)
+    if args.out:
+        write_json(pathlib.Path(args.out) / "reproduce.json", table)
+    if args.json:
+        print(json.dumps(table, indent=2))
+        return 0
+    print(format_reproduce(table))
+    return 0
 
 
 MAP_THETA_DEG = np.arange(-30.0, 31.0, 5.0)

@@ -30,7 +30,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import xml.etree.ElementTree as ET
-from typing import Literal
+from typing import Callable, Literal
 
 import mujoco
 import numpy as np
@@ -212,9 +212,22 @@ def flex_damping_for_loss_factor(loss_factor: float, omega_rad_s: float, width_m
 
 
 def build_clip(geometry: RibbonGeometry, material: Material,
-               resolution: Resolution = Resolution(), options: ClipOptions = ClipOptions()) -> ClipModel:
-    """Builds and compiles the flat (unassembled) clip; assembly.assemble() closes it."""
-    if not geometry.is_closable:
+               resolution: Resolution = Resolution(), options: ClipOptions = ClipOptions(),
+               customize_xml: Callable[[ET.Element], None] | None = None,
+               customize_spec: Callable[[mujoco.MjSpec], None] | None = None,
+               prestressed: bool = True) -> ClipModel:
+    """Builds and compiles the flat (unassembled) clip; assembly.assemble() closes it.
+
+    ``customize_xml`` edits the MJCF tree before it is parsed and ``customize_spec`` the spec
+    before it is compiled (the fish builder mounts the clip on a head and adds fin and actuators).
+    ``prestressed=False`` accepts a ribbon whose tips meet flat (closing angle 0, the mono-stable
+    reference body).
+    """
+    if not prestressed and abs(geometry.closing_angle_rad) > 1e-9:
+        raise ValueError(
+            f"an unstressed ribbon needs tips that meet flat (closing angle 0), got "
+            f"{math.degrees(geometry.closing_angle_rad):.3f} deg; set theta_deg = -asin(1/gamma_s)")
+    if prestressed and not geometry.is_closable:
         raise ValueError(
             f"closing angle asin(1/gamma_s) + theta = {math.degrees(geometry.closing_angle_rad):.2f} deg "
             "<= 0: the tips meet without prestress, so there is no clip to build (theory reports it "
@@ -226,6 +239,8 @@ def build_clip(geometry: RibbonGeometry, material: Material,
                                         first_bending_frequency_rad_s(geometry, material),
                                         geometry.width_m, geometry.thickness_m)
     root = _clip_mjcf(geometry, material, resolution, options, polylines, beta)
+    if customize_xml is not None:
+        customize_xml(root)
     xml = ET.tostring(root, encoding="unicode")
     # The core-end equalities name the kink vertices' y slides, which flexcomp leaves unnamed:
     # parse once without them, name the joints, then add the equalities.
@@ -243,6 +258,8 @@ def build_clip(geometry: RibbonGeometry, material: Material,
         closing = tip_pos - tip_neg  # slides of rivet_neg (in rivet_pos's frame) that close the gap
     else:
         closing = tip_neg - tip_pos  # connect anchor on body2 at the flat pose
+    if customize_spec is not None:
+        customize_spec(spec)
     model = spec.compile()
     clip = ClipModel(spec, model, geometry, material, resolution, options, polylines, closing, beta)
     clip.set_closing(0.0)

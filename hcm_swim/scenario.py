@@ -44,7 +44,7 @@ _SECTIONS = {
     "assembly": {f.name: float for f in dataclasses.fields(AssemblySettings)},
     "snap": {f.name: float for f in dataclasses.fields(SnapSettings)},
 }
-_TYPES = {"int": int, "float": float, "str": str}
+_TYPES = {"int": int, "float": float, "str": str, "bool": bool}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -76,47 +76,20 @@ def resolve_path(scenario: str | pathlib.Path) -> pathlib.Path:
 def load_scenario(scenario: str | pathlib.Path, overrides: list[str] | tuple[str, ...] = ()) -> MechanismScenario:
     """Reads a scenario TOML, applies ``section.key=value`` overrides and validates it."""
     path = resolve_path(scenario)
-    try:
-        tables = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as err:
-        raise ScenarioError(f"{path.name}: not valid TOML ({err})") from None
+    tables = read_toml(path)
+    if "trial" in tables:
+        raise ScenarioError(f"{path.stem} is a trial scenario (it has a [trial] table); "
+                            f"run it with: hcm-swim trial {path.stem}")
     for item in overrides:
-        _apply_override(tables, item)
+        apply_override(tables, item, _SECTIONS)
     return from_tables(path.stem, tables)
 
 
 def from_tables(name: str, tables: dict[str, Any]) -> MechanismScenario:
     """Validates parsed tables into a MechanismScenario (raises ScenarioError naming the field)."""
-    tables = {k: dict(v) if isinstance(v, dict) else v for k, v in tables.items()}
-    for section, values in tables.items():
-        if section not in _SECTIONS:
-            raise ScenarioError(f"unknown section [{section}]; expected one of {sorted(_SECTIONS)}")
-        if not isinstance(values, dict):
-            raise ScenarioError(f"{section} must be a table, got {values!r}")
-        for key, value in values.items():
-            if key not in _SECTIONS[section]:
-                raise ScenarioError(
-                    f"unknown key {section}.{key}; expected one of {sorted(_SECTIONS[section])}")
-            values[key] = _coerce(f"{section}.{key}", value, _SECTIONS[section][key])
-    clip = tables.get("clip", {})
-    missing = [k for k in _REQUIRED_CLIP if k not in clip]
-    if missing:
-        raise ScenarioError(f"missing clip.{missing[0]} (required: {', '.join(_REQUIRED_CLIP)})")
+    tables = check_tables(tables, _SECTIONS)
     try:
-        geometry = RibbonGeometry(
-            theta_deg=clip["theta_deg"], gamma_s=clip["gamma_s"],
-            total_length_m=clip["total_length_mm"] * 1e-3, width_m=clip["width_mm"] * 1e-3,
-            thickness_m=clip["thickness_mm"] * 1e-3)
-        material = material_by_name(clip["material"], **tables.get("material", {}))
-        options_kw = {"tip_joint": clip.get("tip_joint", "rivet")}
-        if "rivet_mass_g" in clip:
-            options_kw["rivet_mass_kg"] = clip["rivet_mass_g"] * 1e-3
-        if "core_clamp_length_mm" in clip:
-            options_kw["core_clamp_length_m"] = clip["core_clamp_length_mm"] * 1e-3
-        for key in ("rivet_inertia_kg_m2", "rivet_axial_inertia_kg_m2"):
-            if key in clip:
-                options_kw[key] = clip[key]
-        options = ClipOptions(**options_kw)
+        geometry, material, options = clip_from_tables(tables)
         resolution = Resolution(**tables.get("sim", {}))
         assembly = AssemblySettings(**tables.get("assembly", {}))
         snap = SnapSettings(**tables.get("snap", {}))
@@ -125,7 +98,29 @@ def from_tables(name: str, tables: dict[str, Any]) -> MechanismScenario:
     return MechanismScenario(name, geometry, material, resolution, options, assembly, snap, tables)
 
 
-def _coerce(field: str, value: Any, kind: Any) -> Any:
+def clip_from_tables(tables: dict[str, Any]) -> tuple[RibbonGeometry, Material, ClipOptions]:
+    """The ribbon, its material and the clip options from checked [clip] and [material] tables."""
+    clip = tables.get("clip", {})
+    missing = [k for k in _REQUIRED_CLIP if k not in clip]
+    if missing:
+        raise ScenarioError(f"missing clip.{missing[0]} (required: {', '.join(_REQUIRED_CLIP)})")
+    geometry = RibbonGeometry(
+        theta_deg=clip["theta_deg"], gamma_s=clip["gamma_s"],
+        total_length_m=clip["total_length_mm"] * 1e-3, width_m=clip["width_mm"] * 1e-3,
+        thickness_m=clip["thickness_mm"] * 1e-3)
+    material = material_by_name(clip["material"], **tables.get("material", {}))
+    options_kw = {"tip_joint": clip.get("tip_joint", "rivet")}
+    if "rivet_mass_g" in clip:
+        options_kw["rivet_mass_kg"] = clip["rivet_mass_g"] * 1e-3
+    if "core_clamp_length_mm" in clip:
+        options_kw["core_clamp_length_m"] = clip["core_clamp_length_mm"] * 1e-3
+    for key in ("rivet_inertia_kg_m2", "rivet_axial_inertia_kg_m2"):
+        if key in clip:
+            options_kw[key] = clip[key]
+    return geometry, material, ClipOptions(**options_kw)
+
+
+def coerce(field: str, value: Any, kind: Any) -> Any:
     kind = _TYPES.get(kind, kind) if isinstance(kind, str) else kind
     if kind is float and isinstance(value, (int, float)) and not isinstance(value, bool):
         return float(value)
@@ -135,20 +130,46 @@ def _coerce(field: str, value: Any, kind: Any) -> Any:
         return int(value)
     if kind is str and isinstance(value, str):
         return value
+    if kind is bool and isinstance(value, bool):
+        return value
     raise ScenarioError(f"{field} must be a {kind.__name__}, got {value!r}")
 
 
-def _apply_override(tables: dict[str, Any], item: str) -> None:
+def read_toml(path: pathlib.Path) -> dict[str, Any]:
+    """Parses a TOML file; a syntax error becomes a ScenarioError naming the file."""
+    try:
+        return tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as err:
+        raise ScenarioError(f"{path.name}: not valid TOML ({err})") from None
+
+
+def check_tables(tables: dict[str, Any], sections: dict[str, dict[str, Any]]) -> dict[str, dict[str, Any]]:
+    """Copies the tables, rejecting unknown sections and keys and coercing each value's type."""
+    tables = {k: dict(v) if isinstance(v, dict) else v for k, v in tables.items()}
+    for section, values in tables.items():
+        if section not in sections:
+            raise ScenarioError(f"unknown section [{section}]; expected one of {sorted(sections)}")
+        if not isinstance(values, dict):
+            raise ScenarioError(f"{section} must be a table, got {values!r}")
+        for key, value in values.items():
+            if key not in sections[section]:
+                raise ScenarioError(
+                    f"unknown key {section}.{key}; expected one of {sorted(sections[section])}")
+            values[key] = coerce(f"{section}.{key}", value, sections[section][key])
+    return tables
+
+
+def apply_override(tables: dict[str, Any], item: str, sections: dict[str, dict[str, Any]]) -> None:
     """Applies ``section.key=value``; the value is parsed as a TOML value (bare words are strings)."""
     if "=" not in item or "." not in item.split("=", 1)[0]:
         raise ScenarioError(f"--set {item!r}: expected section.key=value, e.g. clip.theta_deg=10")
     target, text = item.split("=", 1)
     section, key = target.strip().split(".", 1)
-    if section not in _SECTIONS:
-        raise ScenarioError(f"--set {item!r}: unknown section [{section}]; expected one of {sorted(_SECTIONS)}")
-    if key not in _SECTIONS[section]:
+    if section not in sections:
+        raise ScenarioError(f"--set {item!r}: unknown section [{section}]; expected one of {sorted(sections)}")
+    if key not in sections[section]:
         raise ScenarioError(f"--set {item!r}: unknown key {section}.{key}; "
-                            f"expected one of {sorted(_SECTIONS[section])}")
+                            f"expected one of {sorted(sections[section])}")
     try:
         value = tomllib.loads(f"v = {text.strip()}")["v"]
     except tomllib.TOMLDecodeError:

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
+from typing import Iterator
+
 import mujoco
 import numpy as np
 
@@ -21,12 +24,39 @@ def step(model: mujoco.MjModel, data: mujoco.MjData, phase: str) -> None:
     """One mj_step; raises SimulationDiverged naming the phase, time and a hint."""
     time_s = data.time  # the failing step's start; MuJoCo resets data.time when it detects instability
     mujoco.mj_step(model, data)
+    check(model, data, phase, time_s)
+
+
+def step2(model: mujoco.MjModel, data: mujoco.MjData, phase: str, time_s: float) -> None:
+    """The second half of a split step (after ``mj_step1`` and the caller's forces), checked like ``step``."""
+    mujoco.mj_step2(model, data)
+    check(model, data, phase, time_s)
+
+
+def check(model: mujoco.MjModel, data: mujoco.MjData, phase: str, time_s: float) -> None:
+    """Raises SimulationDiverged if the step that started at ``time_s`` went bad."""
     bad = [w for w in _FATAL_WARNINGS if data.warning[w].number]
     if bad or not np.isfinite(data.qpos).all():
         names = ", ".join(mujoco.mjtWarning(w).name for w in bad) or "non-finite qpos"
         raise SimulationDiverged(
             f"simulation diverged during {phase} at t = {time_s:.4f} s ({names}); "
             f"hint: halve sim.timestep_s (now {model.opt.timestep:g} s) or raise sim.solver_iterations")
+
+
+def warning_counts(data: mujoco.MjData) -> dict[str, int]:
+    """MuJoCo's warning counters that fired (non-fatal ones included), by name."""
+    return {mujoco.mjtWarning(i).name: int(w.number) for i, w in enumerate(data.warning) if w.number}
+
+
+@contextlib.contextmanager
+def quiet_mujoco_warnings() -> Iterator[None]:
+    """Keeps MuJoCo's per-step warning text off stderr (the counters in mjData.warning still count,
+    and fatal ones still raise through ``check``); restores MuJoCo's default printer afterwards."""
+    mujoco.set_mju_user_warning(lambda message: None)
+    try:
+        yield
+    finally:
+        mujoco.set_mju_user_warning(None)
 
 
 class ElasticEnergyMeter:

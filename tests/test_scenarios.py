@@ -9,7 +9,7 @@ from hcm_swim import ScenarioError, load_scenario
 from hcm_swim.cli import main
 from hcm_swim.scenario import SCENARIO_DIR
 
-SHIPPED = sorted(p.stem for p in SCENARIO_DIR.glob("*.toml"))
+SHIPPED = sorted(p.stem for p in SCENARIO_DIR.glob("*.toml") if "[trial]" not in p.read_text())
 
 
 def test_the_four_mechanism_scenarios_ship():

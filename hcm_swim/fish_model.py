@@ -1,0 +1,409 @@
+"""The fish: the clip mounted on a head, a caudal fin riveted at its far end, an actuator at the core.
+
+Frame (the clip's, see geometry.py): the flat ribbon lies in the x-z plane with the core along z
+at the origin and the arms towards +x; the fish swims towards -x, z is up and y is lateral. The
+``head`` body sits at the origin with the core at its rear face; the head's geometry extends
+forwards (-x). In water the head is free in the horizontal plane (slides ``head_x``, ``head_y``
+and hinge ``head_yaw``): both pneumatic fish swim trimmed to neutral buoyancy (ballast) and the
+servo fish floats, so heave, pitch and roll are left out (docs/swimming.md). ``tethered`` fixes the
+head (the kinematics experiments).
+
+The actuators act on the fixed tendon ``core_push``, the mean lateral (y) slide of the two core
+ends (kinks) in the head frame, with their reaction on the head:
+
+* pneumatic: the position-type actuator ``bending_actuators``: the antagonistic pair as a lateral
+  spring whose rest position the pressure difference moves (PneumaticActuator), driven by
+  ``actuators.py``.
+* servo: the position actuator ``servo``: the horn tip's lateral position r sin(alpha), gain and
+  force range from the servo's stall torque (actuators.py).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import xml.etree.ElementTree as ET
+
+import mujoco
+import numpy as np
+
+from hcm_swim import fluid
+from hcm_swim.clip_model import HALVES, ClipModel, ClipOptions, Resolution, build_clip, _fmt
+from hcm_swim.geometry import RectangularSection, RibbonGeometry
+from hcm_swim.materials import Material
+from hcm_swim.strip_body import StripBody, StripDesign, build_strip_body
+
+
+@dataclasses.dataclass(frozen=True)
+class HeadDesign:
+    """The head: a half-ellipsoid-ended body, modelled as an ellipsoid [m], [kg].
+
+    Attributes:
+      length_m, width_m, height_m: ellipsoid axes (full lengths).
+      mass_kg: head with everything inside (ballast, electronics, actuator bodies).
+    """
+
+    length_m: float
+    width_m: float
+    height_m: float
+    mass_kg: float
+
+    @property
+    def volume_m3(self) -> float:
+        return math.pi / 6.0 * self.length_m * self.width_m * self.height_m
+
+    @property
+    def yaw_inertia_kg_m2(self) -> float:
+        """Solid ellipsoid about its vertical axis, m (a^2 + b^2) / 5 [kg m^2]."""
+        return self.mass_kg * ((self.length_m / 2) ** 2 + (self.width_m / 2) ** 2) / 5.0
+
+
+@dataclasses.dataclass(frozen=True)
+class FinDesign:
+    """The caudal fin: a flat trapezoid riveted at its leading edge [m].
+
+    Attributes:
+      chord_m: length along the body axis.
+      root_span_m: height at the rivet.
+      tip_span_m: height at the trailing edge.
+      thickness_m: sheet thickness.
+      material: the fin sheet.
+    """
+
+    chord_m: float
+    root_span_m: float
+    tip_span_m: float
+    thickness_m: float
+    material: Material
+    stiffness_scale: float = 1.0
+
+    # Pseudo-rigid-body model of a cantilever (Howell, Compliant Mechanisms, 2001, ch. 5): the
+    # fin bends like a rigid plate on a torsion spring at (1 - gamma) of its chord from the rivet,
+    # gamma = 0.85, of stiffness gamma K_theta E I / c with K_theta = 2.65.
+    PRB_GAMMA = 0.85
+    PRB_K_THETA = 2.65
+
+    @property
+    def hinge_offset_m(self) -> float:
+        """Distance of the pseudo-rigid-body hinge from the rivet [m]."""
+        return (1.0 - self.PRB_GAMMA) * self.chord_m
+
+    @property
+    def hinge_stiffness_n_m_rad(self) -> float:
+        """Bending stiffness of the fin about its span-wise hinge [N m / rad], times stiffness_scale."""
+        mean_span = self.area_m2 / self.chord_m
+        ei = self.material.young_pa * mean_span * self.thickness_m**3 / 12.0
+        return self.stiffness_scale * self.PRB_GAMMA * self.PRB_K_THETA * ei / self.chord_m
+
+    def span_at(self, x_m) -> np.ndarray:
+        x = np.asarray(x_m, dtype=float)
+        return self.root_span_m + (self.tip_span_m - self.root_span_m) * x / self.chord_m
+
+    @property
+    def area_m2(self) -> float:
+        return 0.5 * (self.root_span_m + self.tip_span_m) * self.chord_m
+
+    @property
+    def mass_kg(self) -> float:
+        return self.area_m2 * self.thickness_m * self.material.density_kg_m3
+
+
+@dataclasses.dataclass(frozen=True)
+class PneumaticActuator:
+    """An antagonistic pair of pneumatic bending actuators (silicone chambers) on the core region.
+
+    Each actuator is a bending beam of length L_a clamped at the head. Pressure p on the chambers'
+    end walls (area A, centred e from the strain-limiting layer) bends it with the moment p A e; its
+    own bending stiffness EI_a resists. At the pushed point (the clip's core ends, or the strip at
+    L_a) this is a spring of stiffness k_a = 3 EI_a / L_a^3 whose rest position moves by the free
+    stroke p A e L_a^2 / (2 EI_a) (cantilever with an end moment): a blocked force 3 p A e / (2 L_a).
+
+    Attributes:
+      chamber_area_m2: end-wall area A of the chambers.
+      lever_m: offset e of that area from the strain-limiting layer (the bending lever).
+      length_m: actuator length L_a.
+      bending_stiffness_n_m2: EI_a of the pair (silicone, hollow chambers).
+      fill_time_s, vent_time_s: first-order time constants of pressurising and venting a channel.
+    """
+
+    chamber_area_m2: float
+    lever_m: float
+    length_m: float
+    bending_stiffness_n_m2: float
+    fill_time_s: float
+    vent_time_s: float
+
+    @property
+    def stiffness_n_m(self) -> float:
+        """Lateral stiffness k_a at the pushed point [N/m]."""
+        return 3.0 * self.bending_stiffness_n_m2 / self.length_m**3
+
+    @property
+    def stroke_per_pascal_m(self) -> float:
+        """Free stroke per unit pressure difference, A e L_a^2 / (2 EI_a) [m/Pa]."""
+        return self.chamber_area_m2 * self.lever_m * self.length_m**2 / (2.0 * self.bending_stiffness_n_m2)
+
+    @property
+    def blocked_force_per_pascal(self) -> float:
+        """k_a times the free stroke, 3 A e / (2 L_a) [N/Pa]."""
+        return self.stiffness_n_m * self.stroke_per_pascal_m
+
+
+@dataclasses.dataclass(frozen=True)
+class ServoActuator:
+    """A mini servo whose horn pushes the core area left and right.
+
+    Attributes:
+      horn_radius_m: horn arm r (lateral push r sin(alpha)).
+      stall_torque_n_m: datasheet stall torque.
+      speed_rad_s: datasheet no-load speed.
+      position_tolerance_rad: horn error at which the servo's P-control reaches the stall torque.
+    """
+
+    horn_radius_m: float
+    stall_torque_n_m: float
+    speed_rad_s: float
+    position_tolerance_rad: float
+
+    @property
+    def max_force_n(self) -> float:
+        return self.stall_torque_n_m / self.horn_radius_m
+
+    @property
+    def gain_n_m(self) -> float:
+        """Position gain at the horn tip [N/m]."""
+        return self.max_force_n / (self.horn_radius_m * self.position_tolerance_rad)
+
+
+@dataclasses.dataclass(frozen=True)
+class FishDesign:
+    """Everything that makes one fish (models/<name>/fish.toml)."""
+
+    name: str
+    geometry: RibbonGeometry | None  # the HCM ribbon, or None for a strip body
+    material: Material
+    prestressed: bool
+    head: HeadDesign
+    fin: FinDesign
+    actuator: PneumaticActuator | ServoActuator
+    body_length_m: float  # the paper's length (BL), head tip to fin trailing edge
+    mass_kg: float  # the paper's total mass
+    clip_options: ClipOptions = ClipOptions()
+    strip: StripDesign | None = None  # the mono-stable reference body instead of a clip
+
+    @property
+    def ribbon_mass_kg(self) -> float:
+        if self.strip is not None:
+            return self.strip.length_m * self.strip.width_m * self.strip.thickness_m * self.material.density_kg_m3
+        sec = RectangularSection(self.geometry.width_m, self.geometry.thickness_m)
+        return sec.area_m2 * self.geometry.total_length_m * self.material.density_kg_m3
+
+    @property
+    def ribbon_width_m(self) -> float:
+        return self.strip.width_m if self.strip is not None else self.geometry.width_m
+
+    @property
+    def ribbon_thickness_m(self) -> float:
+        return self.strip.thickness_m if self.strip is not None else self.geometry.thickness_m
+
+
+@dataclasses.dataclass(frozen=True)
+class FluidCoefficients:
+    """Quasi-steady coefficients, one set for every fish (docs/swimming.md gives the reasoning).
+
+    Attributes:
+      ribbon_drag: C_D of the ribbon strips, a long flat plate normal to the flow: 1.98
+        (Hoerner 1965); strip theory treats each ribbon element as a 2D section.
+      fin_drag: C_D of the fin, a plate of aspect ratio ~1: 1.17 (Hoerner 1965, square plate).
+      head_lateral_drag: C_D of the head's cross-flow strips, a circular cylinder in cross flow
+        at subcritical Re: 1.2 (Hoerner 1965).
+      head_surge_drag: C_D of the head in surge on its frontal area, a 2:1 prolate spheroid at
+        subcritical Re (~1e4): ~0.27 (Hoerner 1965, ch. 3).
+      head_surge_added_mass: added-mass coefficient k1 of the head in surge, times rho V: 0.21 for
+        a 2:1 prolate spheroid (Lamb, Hydrodynamics, sec. 373).
+
+    The fin's strip added mass is scaled by the 3D factor of a plate of its aspect ratio
+    (fluid.plate_added_mass_factor): strip theory is exact only for a long strip, and a fin of
+    aspect ratio ~1 carries about 0.6 of it.
+    """
+
+    ribbon_drag: float = 1.98
+    fin_drag: float = 1.17
+    head_lateral_drag: float = 1.2
+    head_surge_drag: float = 0.27
+    head_surge_added_mass: float = 0.21
+
+
+@dataclasses.dataclass
+class FishModel:
+    """A compiled fish and the handles code needs."""
+
+    clip: ClipModel | StripBody
+    design: FishDesign
+    tethered: bool
+    panels: fluid.PanelSet
+    water: fluid.Water
+    trailing_edge: fluid.TrailingEdge
+
+    @property
+    def model(self) -> mujoco.MjModel:
+        return self.clip.model
+
+    @property
+    def head_id(self) -> int:
+        return self.model.body("head").id
+
+    def head_pose(self, data: mujoco.MjData) -> tuple[float, float, float]:
+        """Head x, y [m] and yaw [rad] in the world."""
+        r = data.xmat[self.head_id].reshape(3, 3)
+        x, y = data.xpos[self.head_id][:2]
+        return float(x), float(y), math.atan2(r[1, 0], r[0, 0])
+
+    def tail_angle_deg(self, data: mujoco.MjData) -> float:
+        """psi_l: angle of the clip's mean tip tangent out of the head's x-z plane [deg]."""
+        lateral = data.xmat[self.head_id].reshape(3, 3)[:, 1]
+        tangents = self.clip.tip_tangents(data)
+        s = np.mean([t @ lateral for t in tangents.values()])
+        return math.degrees(math.asin(float(np.clip(s, -1.0, 1.0))))
+
+    def trailing_edge_lateral_m(self, data: mujoco.MjData) -> float:
+        """Lateral (head y) offset of the fin's trailing edge from the head's axis [m]."""
+        fin = self.model.body("fin").id
+        r_fin = data.xmat[fin].reshape(3, 3)
+        te = data.xpos[fin] + r_fin[:, 0] * (self.design.fin.chord_m - self.design.fin.hinge_offset_m)
+        r_head = data.xmat[self.head_id].reshape(3, 3)
+        return float((te - data.xpos[self.head_id]) @ r_head[:, 1])
+
+
+def build_fish(design: FishDesign, resolution: Resolution = Resolution(), tethered: bool = False,
+               water: fluid.Water = fluid.Water(), coefficients: FluidCoefficients = FluidCoefficients(),
+               fin_strips: int = 8, head_strips: int = 8) -> FishModel:
+    """Builds the fish (flat, unassembled clip); ``swim.prepare`` loads the assembled state."""
+    options = dataclasses.replace(design.clip_options, gravity=True)
+    coeffs = coefficients
+
+    def mount(root: ET.Element) -> None:
+        world = root.find("worldbody")
+        core, rivet = world.find("body[@name='core']"), world.find("body[@name='rivet_pos']")
+        head = ET.Element("body", name="head")
+        if not tethered:
+            ET.SubElement(head, "joint", name="head_x", type="slide", axis="1 0 0")
+            ET.SubElement(head, "joint", name="head_y", type="slide", axis="0 1 0")
+            ET.SubElement(head, "joint", name="head_yaw", type="hinge", axis="0 0 1")
+        h = design.head
+        ET.SubElement(head, "inertial", pos=_fmt([-h.length_m / 2, 0, 0]), mass=_fmt([h.mass_kg]),
+                      diaginertia=_fmt([h.mass_kg * ((h.width_m / 2) ** 2 + (h.height_m / 2) ** 2) / 5,
+                                        h.mass_kg * ((h.length_m / 2) ** 2 + (h.height_m / 2) ** 2) / 5,
+                                        h.yaw_inertia_kg_m2]))
+        ET.SubElement(head, "geom", name="head", type="ellipsoid", pos=_fmt([-h.length_m / 2, 0, 0]),
+                      size=_fmt([h.length_m / 2, h.width_m / 2, h.height_m / 2]), mass="0",
+                      contype="0", conaffinity="0", rgba="0.85 0.85 0.8 1")
+        world.remove(core)
+        world.remove(rivet)
+        head.append(core)
+        head.append(rivet)
+        world.insert(1, head)  # after the light
+        fin_root = ET.SubElement(rivet, "body", name="fin_root")
+        f = design.fin
+        fin = ET.SubElement(fin_root, "body", name="fin", pos=_fmt([f.hinge_offset_m, 0, 0]))
+        # The fin bends about its span-wise axis (z in its frame), a pseudo-rigid-body hinge.
+        ET.SubElement(fin, "joint", name="fin_bend", type="hinge", axis="0 0 1",
+                      stiffness=_fmt([f.hinge_stiffness_n_m_rad]))
+        xs = np.linspace(0.0, f.chord_m, fin_strips + 1)
+        ET.SubElement(fin_root, "geom", name="fin_root", type="box",
+                      pos=_fmt([f.hinge_offset_m / 2, 0, 0]),
+                      size=_fmt([f.hinge_offset_m / 2, f.thickness_m / 2, f.root_span_m / 2]),
+                      density=_fmt([f.material.density_kg_m3]), contype="0", conaffinity="0",
+                      rgba="0.5 0.55 0.6 1")
+        for i in range(fin_strips):
+            dx, xm = xs[i + 1] - xs[i], 0.5 * (xs[i] + xs[i + 1])
+            if xm < f.hinge_offset_m:
+                continue
+            ET.SubElement(fin, "geom", name=f"fin_{i}", type="box", pos=_fmt([xm - f.hinge_offset_m, 0, 0]),
+                          size=_fmt([dx / 2, f.thickness_m / 2, float(f.span_at(xm)) / 2]),
+                          density=_fmt([f.material.density_kg_m3]), contype="0", conaffinity="0",
+                          rgba="0.5 0.55 0.6 1")
+        # The core is held by the head; the core_rotation hinge stays (held by core_drive).
+
+    def actuate(spec: mujoco.MjSpec) -> None:
+        tendon = spec.add_tendon(name="core_push")
+        ends = [j for j in ("core_end_pos_y", "core_end_neg_y") if spec.joint(j) is not None]
+        for name in ends:
+            tendon.wrap_joint(name, 1.0 / len(ends))
+        a = design.actuator
+        if isinstance(a, PneumaticActuator):
+            kp = a.stiffness_n_m
+            spec.add_actuator(name="bending_actuators", target="core_push", trntype=mujoco.mjtTrn.mjTRN_TENDON,
+                              gainprm=[kp] + [0.0] * 9, biastype=mujoco.mjtBias.mjBIAS_AFFINE,
+                              biasprm=[0.0, -kp, 0.0] + [0.0] * 7)
+        else:
+            kp = a.gain_n_m
+            # Critical damping of the horn against the ribbon's core-end mass is far below what a
+            # servo's control loop gives; kv = 2 sqrt(kp m) with m the head-side drive mass (the
+            # horn and the core area, ~5 g) keeps the position loop well damped.
+            kv = 2.0 * math.sqrt(kp * 5e-3)
+            spec.add_actuator(name="servo", target="core_push", trntype=mujoco.mjtTrn.mjTRN_TENDON,
+                              gainprm=[kp] + [0.0] * 9, biastype=mujoco.mjtBias.mjBIAS_AFFINE,
+                              biasprm=[0.0, -kp, -kv] + [0.0] * 7, forcelimited=True,
+                              forcerange=[-a.max_force_n, a.max_force_n])
+
+    if design.strip is not None:
+        a = design.actuator
+        push = a.length_m if isinstance(a, PneumaticActuator) else a.horn_radius_m
+        clip = build_strip_body(design.strip, design.material, resolution, push, mount, actuate,
+                                options.rivet_mass_kg, options.rivet_inertia_kg_m2, gravity=True)
+    else:
+        clip = build_clip(design.geometry, design.material, resolution, options, customize_xml=mount,
+                          customize_spec=actuate, prestressed=design.prestressed)
+    panels = _panels(clip, design, water, coeffs, fin_strips, head_strips)
+    f = design.fin
+    mean_span = f.area_m2 / f.chord_m
+    factor = fluid.plate_added_mass_factor(max(mean_span, f.chord_m) / min(mean_span, f.chord_m))
+    edge = fluid.TrailingEdge(
+        clip.model.body("fin").id, np.array([f.chord_m - f.hinge_offset_m, 0.0, 0.0]), np.array([1.0, 0.0, 0.0]),
+        np.array([0.0, 1.0, 0.0]), factor * float(fluid.strip_added_mass_kg(water, f.tip_span_m, 1.0)))
+    return FishModel(clip, design, tethered, panels, water, edge)
+
+
+def _panels(clip: ClipModel, design: FishDesign, water: fluid.Water, coeffs: FluidCoefficients,
+            fin_strips: int, head_strips: int) -> fluid.PanelSet:
+    m = clip.model
+    sets = []
+    for name, polyline in clip.flat_polylines.items():
+        length = float(np.linalg.norm(np.diff(polyline, axis=0), axis=1).sum())
+        sets.append(fluid.ribbon_panels(m, name, polyline, design.ribbon_width_m, design.ribbon_thickness_m,
+                                        coeffs.ribbon_drag, length, water))
+    f = design.fin
+    xs = np.linspace(0.0, f.chord_m, fin_strips + 1)
+    xm, dx = 0.5 * (xs[1:] + xs[:-1]), np.diff(xs)
+    span = f.span_at(xm)
+    mean_span = f.area_m2 / f.chord_m
+    factor = fluid.plate_added_mass_factor(max(mean_span, f.chord_m) / min(mean_span, f.chord_m))
+    outer = xm >= f.hinge_offset_m  # strips on the bending part (the body "fin"), the rest on "fin_root"
+    for body, sel, shift in (("fin_root", ~outer, 0.0), ("fin", outer, f.hinge_offset_m)):
+        if not sel.any():
+            continue
+        k = int(sel.sum())
+        sets.append(fluid.rigid_panels(
+            m.body(body).id, np.column_stack([xm[sel] - shift, np.zeros(k), np.zeros(k)]),
+            np.tile([0.0, 1.0, 0.0], (k, 1)), coeffs.fin_drag * span[sel] * dx[sel], 2.0 * span[sel] * dx[sel],
+            f.chord_m, factor * fluid.strip_added_mass_kg(water, span[sel], dx[sel]),
+            span[sel] * dx[sel] * f.thickness_m, "fin"))
+    h = design.head
+    head = m.body("head").id
+    xs = np.linspace(-h.length_m, 0.0, head_strips + 1)
+    xm, dx = 0.5 * (xs[1:] + xs[:-1]), np.diff(xs)
+    rel = (xm + h.length_m / 2) / (h.length_m / 2)
+    height = h.height_m * np.sqrt(np.clip(1.0 - rel**2, 0.0, 1.0))
+    # Cross-flow strips: sway added mass of an ellipse section rho pi b^2 per length (b the half
+    # height, the section's extent normal to the motion), drag on the projected height.
+    sets.append(fluid.rigid_panels(
+        head, np.column_stack([xm, 0 * xm, 0 * xm]), np.tile([0.0, 1.0, 0.0], (head_strips, 1)),
+        coeffs.head_lateral_drag * height * dx, 0.0, h.length_m,
+        fluid.strip_added_mass_kg(water, height, dx), 0.0, "head"))
+    frontal = math.pi / 4.0 * h.width_m * h.height_m
+    sets.append(fluid.rigid_panels(
+        head, np.array([[-h.length_m / 2, 0.0, 0.0]]), np.array([[1.0, 0.0, 0.0]]),
+        coeffs.head_surge_drag * frontal, 0.0, h.length_m,
+        coeffs.head_surge_added_mass * water.density_kg_m3 * h.volume_m3, 0.0, "head"))
+    return fluid.PanelSet.concatenate(sets)

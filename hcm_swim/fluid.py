@@ -1,0 +1,311 @@
+"""Quasi-steady fluid forces on the ribbon, the fin and the head (strip theory), applied to MuJoCo.
+
+MuJoCo's own fluid models act per body and cannot see a ribbon, so the water acts here on
+*panels*: small pieces of surface, each with a point, a unit face normal and its own coefficients.
+
+* ribbon panels: one per rod vertex, with the tributary length of half the adjacent edges; their
+  normal is the head's lateral axis made perpendicular to the local rod tangent (the section's
+  twist about the tangent is neglected, docs/swimming.md);
+* rigid panels: strips of the fin and of the head, fixed in their body's frame.
+
+Each panel carries, per step (all SI):
+
+* normal pressure drag   F = -1/2 rho C_D A |v_n| v_n n              (Hoerner 1965)
+* skin friction          F = -1/2 rho C_f A_wet |v_t| v_t,  C_f = 1.328 / sqrt(Re_L)   (Blasius,
+  laminar: Re_L = |v_t| L / nu is 1e3-4e4 here, far below transition at ~5e5)
+* added mass along n     m_a = rho pi s^2 / 4 per unit length for a strip of span s (potential
+  flow; Lighthill 1960). The inertial part -m_a (n . a) n is put into the mass matrix,
+  M += m_a J_n^T J_n, between ``mj_step1`` and ``mj_step2`` (the discrete integrator reads the
+  modified, refactored M: measured in tests/test_fluid.py), so that it is implicit: as an explicit
+  force from the last step's acceleration an added mass 25x the ribbon's own mass is unstable. The
+  rest of d/dt(m_a v_n n), -m_a ((dn/dt . v) n + v_n dn/dt), is applied as a force.
+* buoyancy               F = rho g V (up); the weight is MuJoCo's gravity on the body masses.
+* trailing edge          F = m w u n - 1/2 m w^2 tau at the fin's trailing edge (m the added mass
+  per unit length there, tau the unit tangent towards the edge, n the normal, u and w the edge's
+  velocity along tau and n): the momentum the body sheds into its wake, the boundary term of
+  Lighthill's large-amplitude elongated-body theory (Lighthill, Proc. R. Soc. B 179, 125, 1971;
+  Candelier, Boyer & Leroyer, J. Fluid Mech. 674, 196, 2011). Without it the added-mass forces,
+  d/dt of a periodic momentum, give no mean thrust, and only the drag terms can push the fish.
+  Reactive (Lighthill) plus resistive (drag) forces is the model of Porez, Boyer & Ijspeert
+  (Int. J. Robot. Res. 33, 1322, 2014).
+
+Every term can be switched off (``FluidTerms``), for tests and for scenes in air.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+
+
+@dataclasses.dataclass(frozen=True)
+class Water:
+    """The fluid's properties.
+
+    Attributes:
+      density_kg_m3: rho (fresh water at 20 C: 998).
+      kinematic_viscosity_m2_s: nu (fresh water at 20 C: 1.0e-6).
+    """
+
+    density_kg_m3: float = 998.0
+    kinematic_viscosity_m2_s: float = 1.0e-6
+
+    def __post_init__(self) -> None:
+        if not self.density_kg_m3 > 0:
+            raise ValueError(f"water.density_kg_m3 must be > 0, got {self.density_kg_m3}")
+        if not self.kinematic_viscosity_m2_s > 0:
+            raise ValueError(f"water.kinematic_viscosity_m2_s must be > 0, got {self.kinematic_viscosity_m2_s}")
+
+
+@dataclasses.dataclass(frozen=True)
+class FluidTerms:
+    """Which force terms act (all on by default)."""
+
+    drag: bool = True
+    friction: bool = True
+    added_mass: bool = True
+    buoyancy: bool = True
+    trailing_edge: bool = True
+
+
+@dataclasses.dataclass(frozen=True)
+class TrailingEdge:
+    """Where the body sheds its wake: a point, tangent and normal fixed in ``body``'s frame, and the
+    added mass per unit length m there [kg/m]."""
+
+    body: int
+    local_point: np.ndarray
+    local_tangent: np.ndarray
+    local_normal: np.ndarray
+    added_mass_per_length_kg_m: float
+
+
+# Laminar flat-plate skin friction, mean over a plate of length L (Blasius): C_f = 1.328 / sqrt(Re_L).
+BLASIUS_COEFFICIENT = 1.328
+
+
+@dataclasses.dataclass
+class PanelSet:
+    """Panels as arrays (K panels). Rigid panels give ``local_point``/``local_normal`` in their
+    body's frame; ribbon panels (``vertex`` >= 0) take point and normal from the rod each step.
+
+    Attributes:
+      body: MuJoCo body id each panel moves with.
+      vertex: flex vertex id (ribbon panels) or -1 (rigid panels).
+      neighbours: (K, 2) flex vertex ids whose difference is the local tangent (ribbon panels).
+      local_point, local_normal: (K, 3) in the body frame (rigid panels) [m], [-].
+      drag_area_m2: C_D times the face area, one side [m^2].
+      wetted_area_m2: area that skin friction acts on, both sides [m^2].
+      friction_length_m: length L of the Reynolds number Re_L [m].
+      added_mass_kg: added mass along the normal [kg].
+      volume_m3: displaced volume (buoyancy) [m^3].
+      part: a label per panel ("ribbon", "fin", "head") for reports.
+    """
+
+    body: np.ndarray
+    vertex: np.ndarray
+    neighbours: np.ndarray
+    local_point: np.ndarray
+    local_normal: np.ndarray
+    drag_area_m2: np.ndarray
+    wetted_area_m2: np.ndarray
+    friction_length_m: np.ndarray
+    added_mass_kg: np.ndarray
+    volume_m3: np.ndarray
+    part: np.ndarray
+
+    @staticmethod
+    def concatenate(sets: list["PanelSet"]) -> "PanelSet":
+        fields = [f.name for f in dataclasses.fields(PanelSet)]
+        return PanelSet(**{f: np.concatenate([getattr(s, f) for s in sets]) for f in fields})
+
+    def __len__(self) -> int:
+        return len(self.body)
+
+
+def rigid_panels(body: int, points: np.ndarray, normals: np.ndarray, drag_area_m2, wetted_area_m2,
+                 friction_length_m, added_mass_kg, volume_m3, part: str) -> PanelSet:
+    """Panels fixed in ``body``'s frame (fin strips, head strips)."""
+    k = len(points)
+    full = lambda v: np.broadcast_to(np.asarray(v, dtype=float), (k,)).copy()  # noqa: E731
+    normals = np.asarray(normals, dtype=float).reshape(k, 3)
+    return PanelSet(np.full(k, body), np.full(k, -1), np.full((k, 2), -1), np.asarray(points, float).reshape(k, 3),
+                    normals / np.linalg.norm(normals, axis=1, keepdims=True), full(drag_area_m2),
+                    full(wetted_area_m2), full(friction_length_m), full(added_mass_kg), full(volume_m3),
+                    np.array([part] * k))
+
+
+def ribbon_panels(model: mujoco.MjModel, flex_name: str, polyline: np.ndarray, width_m: float,
+                  thickness_m: float, drag_coefficient: float, friction_length_m: float,
+                  water: Water) -> PanelSet:
+    """One panel per vertex of a rod flex, with the tributary length of half its adjacent edges
+    (measured on the stress-free ``polyline``; the rod edges are inextensible)."""
+    f = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_FLEX, flex_name)
+    adr, num = model.flex_vertadr[f], model.flex_vertnum[f]
+    edges = np.linalg.norm(np.diff(polyline, axis=0), axis=1)
+    tributary = 0.5 * (np.r_[0.0, edges] + np.r_[edges, 0.0])
+    idx = np.arange(num)
+    neighbours = np.column_stack([np.maximum(idx - 1, 0), np.minimum(idx + 1, num - 1)]) + adr
+    area = width_m * tributary
+    return PanelSet(
+        body=model.flex_vertbodyid[adr + idx].copy(), vertex=adr + idx, neighbours=neighbours,
+        local_point=np.zeros((num, 3)), local_normal=np.zeros((num, 3)),
+        drag_area_m2=drag_coefficient * area, wetted_area_m2=2.0 * area,
+        friction_length_m=np.full(num, float(friction_length_m)),
+        added_mass_kg=strip_added_mass_kg(water, width_m, tributary),
+        volume_m3=area * thickness_m, part=np.array(["ribbon"] * num))
+
+
+def strip_added_mass_kg(water: Water, span_m: float, length_m) -> np.ndarray:
+    """rho pi s^2 / 4 times the strip length: a strip of span s moving normal to its face [kg]."""
+    return water.density_kg_m3 * np.pi * span_m**2 / 4.0 * np.asarray(length_m, dtype=float)
+
+
+# Added mass of a rectangular plate a x b (a <= b) moving normal to itself, K rho pi a^2 b / 4, as a
+# fraction K of the strip-theory value (Blevins, Formulas for Natural Frequency and Mode Shape,
+# 1979, Table 14-2; the same values in Brennen, A Review of Added Mass and Fluid Inertial Forces,
+# 1982): b/a -> K.
+_PLATE_ASPECT = np.array([1.0, 1.25, 1.59, 2.0, 2.5, 3.0, 4.0, 5.0, 6.25, 8.0, 10.0])
+_PLATE_FACTOR = np.array([0.579, 0.642, 0.704, 0.757, 0.801, 0.830, 0.871, 0.897, 0.918, 0.937, 0.952])
+
+
+def plate_added_mass_factor(aspect_ratio: float) -> float:
+    """K(b/a) of the table above (linear in between; 1 for a strip beyond b/a = 10 as 1/(b/a) -> 0)."""
+    if aspect_ratio < 1.0:
+        raise ValueError(f"aspect ratio must be >= 1 (long side / short side), got {aspect_ratio}")
+    if aspect_ratio <= _PLATE_ASPECT[-1]:
+        return float(np.interp(aspect_ratio, _PLATE_ASPECT, _PLATE_FACTOR))
+    # Beyond the table: interpolate in 1/(b/a) towards the strip limit K = 1 at b/a = infinity.
+    s = 1.0 / aspect_ratio
+    return float(1.0 - (1.0 - _PLATE_FACTOR[-1]) * s / (1.0 / _PLATE_ASPECT[-1]))
+
+
+@dataclasses.dataclass
+class FluidForces:
+    """What the last ``apply`` computed, per panel (world frame) [N], for reports and tests."""
+
+    drag: np.ndarray
+    friction: np.ndarray
+    added_mass_momentum: np.ndarray
+    buoyancy: np.ndarray
+    points: np.ndarray
+    normals: np.ndarray
+    velocities: np.ndarray
+    trailing_edge: np.ndarray  # (3,) force at the trailing edge [N]
+
+    @property
+    def total(self) -> np.ndarray:
+        """Per-panel forces (the trailing-edge force is separate) [N]."""
+        return self.drag + self.friction + self.added_mass_momentum + self.buoyancy
+
+
+class FluidModel:
+    """Applies the panels' forces to a model each step (call ``apply`` between mj_step1 and mj_step2).
+
+    ``lateral_body`` is the body whose y axis the ribbon's rest normal follows (the head).
+    """
+
+    def __init__(self, model: mujoco.MjModel, panels: PanelSet, water: Water = Water(),
+                 terms: FluidTerms = FluidTerms(), lateral_body: int = 0,
+                 trailing_edge: TrailingEdge | None = None):
+        self.model, self.panels, self.water, self.terms = model, panels, water, terms
+        self.trailing_edge = trailing_edge
+        self._jac_te = np.zeros((3, model.nv))
+        self.lateral_body = lateral_body
+        k = len(panels)
+        self._jac = np.zeros((k, 3, model.nv))
+        self._jacp = np.zeros((3, model.nv))
+        self._prev_normals: np.ndarray | None = None
+        self._prev_time = None
+        # CSR entries of M (lower triangle, ancestors only), for the added-mass update.
+        rows = np.repeat(np.arange(model.nv), model.M_rownnz)
+        self._m_rows, self._m_cols = rows, model.M_colind.copy()
+        self.gravity = model.opt.gravity.copy()
+        self.last: FluidForces | None = None
+
+    def points_and_normals(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """World points [m] and unit face normals of all panels."""
+        p = self.panels
+        rigid = p.vertex < 0
+        points = np.empty((len(p), 3))
+        normals = np.empty((len(p), 3))
+        xmat = data.xmat[p.body[rigid]].reshape(-1, 3, 3)
+        points[rigid] = data.xpos[p.body[rigid]] + np.einsum("kij,kj->ki", xmat, p.local_point[rigid])
+        normals[rigid] = np.einsum("kij,kj->ki", xmat, p.local_normal[rigid])
+        ribbon = ~rigid
+        if ribbon.any():
+            x = data.flexvert_xpos
+            points[ribbon] = x[p.vertex[ribbon]]
+            tangent = x[p.neighbours[ribbon, 1]] - x[p.neighbours[ribbon, 0]]
+            tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
+            lateral = data.xmat[self.lateral_body].reshape(3, 3)[:, 1]
+            n = lateral[None, :] - (tangent @ lateral)[:, None] * tangent
+            normals[ribbon] = n / np.linalg.norm(n, axis=1, keepdims=True)
+        return points, normals
+
+    def apply(self, data: mujoco.MjData) -> FluidForces:
+        """Writes the fluid forces into ``data.qfrc_applied`` and the added mass into ``data.M``.
+
+        Must run after ``mj_step1`` (positions, velocities and M of this step) and before
+        ``mj_step2``.
+        """
+        m, p, terms = self.model, self.panels, self.terms
+        rho, nu = self.water.density_kg_m3, self.water.kinematic_viscosity_m2_s
+        points, normals = self.points_and_normals(data)
+        for k in range(len(p)):
+            mujoco.mj_jac(m, data, self._jacp, None, points[k], int(p.body[k]))
+            self._jac[k] = self._jacp
+        vel = self._jac @ data.qvel  # (K, 3)
+        v_n = np.einsum("ki,ki->k", vel, normals)
+        zero = np.zeros_like(vel)
+        drag = -0.5 * rho * (p.drag_area_m2 * np.abs(v_n) * v_n)[:, None] * normals if terms.drag else zero
+        if terms.friction:
+            v_t = vel - v_n[:, None] * normals
+            speed_t = np.linalg.norm(v_t, axis=1)
+            re = speed_t * p.friction_length_m / nu
+            c_f = BLASIUS_COEFFICIENT / np.sqrt(np.maximum(re, 1.0))
+            friction = -0.5 * rho * (c_f * p.wetted_area_m2 * speed_t)[:, None] * v_t
+        else:
+            friction = zero
+        momentum = zero
+        if terms.added_mass:
+            if self._prev_normals is not None and data.time > self._prev_time:
+                n_dot = (normals - self._prev_normals) / (data.time - self._prev_time)
+                momentum = -p.added_mass_kg[:, None] * (
+                    np.einsum("ki,ki->k", n_dot, vel)[:, None] * normals + v_n[:, None] * n_dot)
+            self._prev_normals, self._prev_time = normals, data.time
+            jn = np.einsum("ki,kiv->kv", normals, self._jac)  # (K, nv)
+            added = jn.T @ (p.added_mass_kg[:, None] * jn)
+            data.M[:] += added[self._m_rows, self._m_cols]
+            mujoco.mj_factorM(m, data)
+        gnorm = np.linalg.norm(self.gravity)
+        if terms.buoyancy and gnorm > 0:
+            buoy = np.outer(rho * p.volume_m3, -self.gravity)
+        else:
+            buoy = zero
+        total = drag + friction + momentum + buoy
+        data.qfrc_applied[:] = np.einsum("kiv,ki->v", self._jac, total)
+        te_force = np.zeros(3)
+        if terms.trailing_edge and self.trailing_edge is not None:
+            te_force = self._trailing_edge_force(data)
+        self.last = FluidForces(drag, friction, momentum, buoy, points, normals, vel, te_force)
+        return self.last
+
+    def _trailing_edge_force(self, data: mujoco.MjData) -> np.ndarray:
+        te = self.trailing_edge
+        r = data.xmat[te.body].reshape(3, 3)
+        point = data.xpos[te.body] + r @ te.local_point
+        tau, n = r @ te.local_tangent, r @ te.local_normal
+        mujoco.mj_jac(self.model, data, self._jac_te, None, point, te.body)
+        v = self._jac_te @ data.qvel
+        u, w = float(v @ tau), float(v @ n)
+        m = te.added_mass_per_length_kg_m
+        force = m * w * u * n - 0.5 * m * w * w * tau
+        data.qfrc_applied[:] += self._jac_te.T @ force
+        return force
+
+    def reset(self) -> None:
+        """Forget the last step's normals (call after restoring a state)."""
+        self._prev_normals, self._prev_time = None, None

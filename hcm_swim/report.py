@@ -1,0 +1,139 @@
+"""Trial records (the JSON users read), the paper comparison table, and writing them safely.
+
+Outputs are written completely or not at all: each file goes to a temporary name in its folder
+and is renamed into place.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import os
+import pathlib
+import tempfile
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from hcm_swim.swim import TrialResult
+from hcm_swim.trial_scenario import TrialScenario
+
+REPRODUCE_SCENARIOS = ("fig3_pneumatic_hcm", "fig3_pneumatic_reference", "fig4_servo")
+# The paper's speed ratio of the HCM fish to its reference (Fig. 3B: 26.54 / 13.10 cm/s).
+PAPER_HCM_REFERENCE_RATIO = 26.54 / 13.10
+
+
+def trial_record(scenario: TrialScenario, result: TrialResult) -> dict[str, Any]:
+    """The JSON-able result of a trial: figures, the paper's values, provenance."""
+    s = result.summary.to_dict()
+    paper = scenario.paper
+    paper_bl = paper.get("speed_bl_s")
+    record = {
+        "name": scenario.name,
+        "fish": scenario.design.name,
+        "speed_bl_s": s["speed_bl_s"],
+        "speed_cm_s": s["speed_cm_s"],
+        "body_length_m": s["body_length_m"],
+        "frequency_hz": s["frequency_hz"],
+        "tail_peak_angular_speed_deg_s": s["tail_peak_angular_speed_deg_s"],
+        "strouhal": s["strouhal"],
+        "sim_time_s": float(result.time_s[-1]),
+        "wall_time_s": result.wall_time_s,
+        "paper_speed_bl_s": paper_bl,
+        "paper_speed_cm_s": paper.get("speed_cm_s"),
+        "paper_tail_peak_angular_speed_deg_s": paper.get("tail_peak_angular_speed_deg_s"),
+        "rel_error": (s["speed_bl_s"] - paper_bl) / paper_bl if paper_bl else None,
+        "summary": s,
+        "mujoco_warnings": result.mujoco_warnings,
+        "mujoco_version": mujoco.__version__,
+        "scenario": scenario.raw,
+    }
+    return _finite(record)
+
+
+def reproduce_table(records: list[dict[str, Any]]) -> dict[str, Any]:
+    """The three trials and the HCM / reference speed ratio."""
+    by_name = {r["name"]: r for r in records}
+    hcm, ref = by_name.get("fig3_pneumatic_hcm"), by_name.get("fig3_pneumatic_reference")
+    ratio = hcm["speed_cm_s"] / ref["speed_cm_s"] if hcm and ref and ref["speed_cm_s"] else None
+    return {"trials": records, "hcm_reference_speed_ratio": ratio,
+            "paper_hcm_reference_speed_ratio": PAPER_HCM_REFERENCE_RATIO,
+            "wall_time_s": sum(r["wall_time_s"] for r in records), "mujoco_version": mujoco.__version__}
+
+
+def format_trial(record: dict[str, Any]) -> str:
+    s = record["summary"]
+    lines = [f"trial {record['name']} ({record['fish']}): {record['sim_time_s']:.2f} s simulated in "
+             f"{record['wall_time_s']:.1f} s wall",
+             f"  {'':34s} {'simulation':>12s} {'paper':>12s}",
+             f"  {'speed [BL/s]':34s} {_f(record['speed_bl_s']):>12s} {_f(record['paper_speed_bl_s']):>12s}",
+             f"  {'speed [cm/s]':34s} {_f(record['speed_cm_s']):>12s} {_f(record['paper_speed_cm_s']):>12s}",
+             f"  {'tail peak angular speed [deg/s]':34s} {_f(record['tail_peak_angular_speed_deg_s']):>12s} "
+             f"{_f(record['paper_tail_peak_angular_speed_deg_s']):>12s}",
+             f"  {'tail angle range [deg]':34s} {s['tail_angle_min_deg']:+6.1f} .. {s['tail_angle_max_deg']:+.1f}",
+             f"  {'tail zero crossings per period':34s} {_f(s['crossings_per_period']):>12s}",
+             f"  {'tail-beat amplitude [cm]':34s} {_f(100 * s['tail_beat_amplitude_m']):>12s}",
+             f"  {'Strouhal number':34s} {_f(record['strouhal']):>12s}",
+             f"  {'head yaw peak-to-peak [deg]':34s} {_f(s['yaw_peak_to_peak_deg']):>12s}",
+             f"  {'straightness, turn rate [deg/s]':34s} {_f(s['straightness']):>12s} {_f(s['turn_rate_deg_s']):>12s}"]
+    return "\n".join(lines)
+
+
+def format_reproduce(table: dict[str, Any]) -> str:
+    head = (f"{'trial':28s} {'BL/s sim':>9s} {'paper':>7s} {'cm/s sim':>9s} {'paper':>7s} {'rel.err':>8s} "
+            f"{'tail deg/s':>10s} {'paper':>7s} {'St':>6s} {'wall s':>7s}")
+    lines = [head, "-" * len(head)]
+    for r in table["trials"]:
+        lines.append(f"{r['name']:28s} {_f(r['speed_bl_s']):>9s} {_f(r['paper_speed_bl_s']):>7s} "
+                     f"{_f(r['speed_cm_s']):>9s} {_f(r['paper_speed_cm_s']):>7s} "
+                     f"{_pct(r['rel_error']):>8s} {_f(r['tail_peak_angular_speed_deg_s']):>10s} "
+                     f"{_f(r['paper_tail_peak_angular_speed_deg_s']):>7s} {_f(r['strouhal']):>6s} "
+                     f"{r['wall_time_s']:7.1f}")
+    lines.append(f"HCM / reference speed ratio: {_f(table['hcm_reference_speed_ratio'])} "
+                 f"(paper {table['paper_hcm_reference_speed_ratio']:.2f}); total wall {table['wall_time_s']:.0f} s")
+    return "\n".join(lines)
+
+
+def write_trial(folder: pathlib.Path, record: dict[str, Any], result: TrialResult) -> None:
+    """``result.json`` and ``timeseries.npz`` (time, head pose, tail angle, trailing edge, drive)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    buffer = io.BytesIO()
+    np.savez(buffer, time_s=result.time_s, head_xy_m=result.head_xy_m, head_yaw_rad=result.head_yaw_rad,
+             tail_angle_deg=result.tail_angle_deg, trailing_edge_m=result.trailing_edge_m,
+             drive_signal=result.drive_signal)
+    _atomic_write(folder / "timeseries.npz", buffer.getvalue())
+    write_json(folder / "result.json", record)
+
+
+def write_json(path: pathlib.Path, obj: Any) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    _atomic_write(path, (json.dumps(obj, indent=2) + "\n").encode())
+
+
+def _atomic_write(path: pathlib.Path, payload: bytes) -> None:
+    with tempfile.NamedTemporaryFile(dir=path.parent, prefix=f".{path.name}.", delete=False) as tmp:
+        tmp.write(payload)
+    os.replace(tmp.name, path)
+
+
+def _finite(obj: Any) -> Any:
+    """JSON has no inf or nan: they become None."""
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    return obj
+
+
+def _f(value) -> str:
+    if value is None:
+        return "-"
+    return f"{value:.3g}"
+
+
+def _pct(value) -> str:
+    return "-" if value is None else f"{100 * value:+.0f}%"

@@ -1,0 +1,213 @@
+"""Speed trials: the fish starts at rest from its assembled state, is driven, and is measured.
+
+One step is ``mj_step1`` (positions, velocities, mass matrix), the fluid model (forces into
+``qfrc_applied``, added mass into M), the drive (``ctrl``), then ``mj_step2``. The trial records
+the head pose, the tail angle psi_l (the clip's tip tangent against the head axis), the fin's
+trailing-edge excursion and the drive signal every step; ``analysis.py`` turns them into speeds.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from typing import Callable
+
+import mujoco
+import numpy as np
+
+from hcm_swim import analysis, fluid, stepping
+from hcm_swim.actuators import PneumaticDrive, ServoDrive
+from hcm_swim.assembly import AssemblySettings, assemble
+from hcm_swim.clip_model import Resolution, build_clip
+from hcm_swim.fish_model import FishDesign, FishModel, FluidCoefficients, PneumaticActuator, build_fish
+
+
+@dataclasses.dataclass(frozen=True)
+class Drive:
+    """The actuation of a trial.
+
+    Attributes:
+      frequency_hz: tail-beat frequency f (one snap each half period).
+      pressure_pa: pneumatic supply gauge pressure (pneumatic fish).
+      servo_amplitude_rad: horn end angle +-alpha_max (servo fish).
+    """
+
+    frequency_hz: float
+    pressure_pa: float = 0.0
+    servo_amplitude_rad: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not self.frequency_hz > 0:
+            raise ValueError(f"drive.frequency_hz must be > 0, got {self.frequency_hz}")
+        if self.pressure_pa < 0:
+            raise ValueError(f"drive.pressure_kpa must be >= 0 (gauge), got {self.pressure_pa / 1e3}")
+        if not 0 <= self.servo_amplitude_rad <= math.pi / 2:
+            raise ValueError("drive.servo_amplitude_deg must be in [0, 90] deg, got "
+                             f"{math.degrees(self.servo_amplitude_rad)}")
+
+
+@dataclasses.dataclass(frozen=True)
+class TrialSettings:
+    """How long, and what is measured.
+
+    Attributes:
+      duration_s: simulated time.
+      transient_s: start-up time left out of the steady averages (rounded up to whole periods).
+      tethered: hold the head fixed (kinematics only; the speed is then zero).
+      record_every: keep every n-th step in the time series.
+      mirror: start from the mirror assembled state (the clip bent to the other side); the drive
+        then starts towards the other side too.
+    """
+
+    duration_s: float = 8.0
+    transient_s: float = 3.0
+    tethered: bool = False
+    record_every: int = 1
+    mirror: bool = False
+
+    def __post_init__(self) -> None:
+        if not self.duration_s > 0:
+            raise ValueError(f"trial.duration_s must be > 0, got {self.duration_s}")
+        if not 0 <= self.transient_s < self.duration_s:
+            raise ValueError(f"trial.transient_s must be in [0, duration_s), got {self.transient_s}")
+        if self.record_every < 1:
+            raise ValueError(f"trial.record_every must be >= 1, got {self.record_every}")
+
+
+@dataclasses.dataclass
+class TrialResult:
+    """A trial's time series and its summary figures (``analysis.TrialSummary``)."""
+
+    summary: analysis.TrialSummary
+    time_s: np.ndarray
+    head_xy_m: np.ndarray
+    head_yaw_rad: np.ndarray
+    tail_angle_deg: np.ndarray
+    trailing_edge_m: np.ndarray
+    drive_signal: np.ndarray
+    wall_time_s: float
+    mujoco_warnings: dict[str, int] = dataclasses.field(default_factory=dict)  # non-fatal, counted
+
+
+def prepare(design: FishDesign, resolution: Resolution = Resolution(),
+            assembly: AssemblySettings = AssemblySettings(), tethered: bool = False,
+            water: fluid.Water = fluid.Water(), coefficients: FluidCoefficients = FluidCoefficients(),
+            use_cache: bool = True, mirror: bool = False) -> tuple[FishModel, mujoco.MjData]:
+    """Builds the fish and puts it in its assembled state (the clip's cached state, ``assembly.py``;
+    ``mirror`` picks the other one)."""
+    fish = build_fish(design, resolution, tethered=tethered, water=water, coefficients=coefficients)
+    data = mujoco.MjData(fish.model)
+    if design.prestressed:
+        clip = build_clip(design.geometry, design.material, resolution, design.clip_options)
+        states = assemble(clip, assembly, use_cache=use_cache)
+        state = states[1] if mirror else states[0]
+        clip_data = mujoco.MjData(clip.model)
+        state.restore(clip, clip_data)
+        _transfer_state(clip.model, clip_data, fish.model, data)
+        fish.clip.set_closing(1.0)
+    mujoco.mj_forward(fish.model, data)
+    _align_fin(fish, data)
+    mujoco.mj_forward(fish.model, data)
+    return fish, data
+
+
+def run_trial(design: FishDesign, drive: Drive, settings: TrialSettings = TrialSettings(),
+              resolution: Resolution = Resolution(), assembly: AssemblySettings = AssemblySettings(),
+              water: fluid.Water = fluid.Water(), coefficients: FluidCoefficients = FluidCoefficients(),
+              terms: fluid.FluidTerms = fluid.FluidTerms(), use_cache: bool = True,
+              progress: Callable[[float], None] | None = None) -> TrialResult:
+    """Runs one speed trial; ``progress`` is called with the simulated time now and then."""
+    t_wall = time.perf_counter()
+    fish, data = prepare(design, resolution, assembly, settings.tethered, water, coefficients, use_cache,
+                         settings.mirror)
+    m = fish.model
+    fluid_model = fluid.FluidModel(m, fish.panels, water, terms, lateral_body=fish.head_id,
+                                   trailing_edge=fish.trailing_edge)
+    first_sign = _snapping_side(fish, data)
+    a = design.actuator
+    if isinstance(a, PneumaticActuator):
+        drv = PneumaticDrive(a, drive.pressure_pa, drive.frequency_hz, first_sign,
+                             rest_position_m=float(data.ten_length[m.tendon("core_push").id]))
+    else:
+        drv = ServoDrive(a, drive.servo_amplitude_rad, drive.frequency_hz, first_sign)
+        drv.angle_rad = math.asin(float(np.clip(data.ten_length[m.tendon("core_push").id] / a.horn_radius_m, -1, 1)))
+    dt = m.opt.timestep
+    steps = round(settings.duration_s / dt)
+    n_rec = steps // settings.record_every + 1
+    rec = {k: np.zeros(n_rec) for k in ("t", "x", "y", "yaw", "psi", "te", "sig")}
+    rec_xy = np.zeros((n_rec, 2))
+
+    def record(j: int) -> None:
+        x, y, yaw = fish.head_pose(data)
+        rec["t"][j], rec_xy[j] = data.time, (x, y)
+        rec["yaw"][j], rec["psi"][j] = yaw, fish.tail_angle_deg(data)
+        rec["te"][j], rec["sig"][j] = fish.trailing_edge_lateral_m(data), drv.signal
+
+    record(0)
+    j = 1
+    with stepping.quiet_mujoco_warnings():
+        for i in range(steps):
+            t0 = data.time
+            mujoco.mj_step1(m, data)
+            fluid_model.apply(data)
+            data.ctrl[0] = drv.advance(t0, dt)
+            stepping.step2(m, data, "trial", t0)
+            if (i + 1) % settings.record_every == 0 and j < n_rec:
+                record(j)
+                j += 1
+            if progress is not None and ((i + 1) % 200 == 0 or i + 1 == steps):
+                progress(data.time)
+    for k in rec:
+        rec[k] = rec[k][:j]
+    rec_xy = rec_xy[:j]
+    summary = analysis.summarize(rec["t"], rec_xy, rec["yaw"], rec["psi"], rec["te"], drive.frequency_hz,
+                                 settings.transient_s, design.body_length_m)
+    return TrialResult(summary, rec["t"], rec_xy, np.unwrap(rec["yaw"]), rec["psi"], rec["te"], rec["sig"],
+                       time.perf_counter() - t_wall, stepping.warning_counts(data))
+
+
+def _snapping_side(fish: FishModel, data: mujoco.MjData) -> float:
+    """The push direction that snaps the assembled clip: away from the bulge (the kinks' side)."""
+    y = data.ten_length[fish.model.tendon("core_push").id]
+    return -math.copysign(1.0, y) if abs(y) > 1e-9 else 1.0
+
+
+def _transfer_state(src_m: mujoco.MjModel, src_d: mujoco.MjData, dst_m: mujoco.MjModel,
+                    dst_d: mujoco.MjData) -> None:
+    """Copies joint positions (matched by body name and joint order) and the rods' frames."""
+    def key(m, j):
+        body = m.jnt_bodyid[j]
+        order = list(np.flatnonzero(m.jnt_bodyid == body)).index(j)
+        return m.body(body).name, order
+
+    dst = {key(dst_m, j): j for j in range(dst_m.njnt)}
+    sizes = {mujoco.mjtJoint.mjJNT_FREE: 7, mujoco.mjtJoint.mjJNT_BALL: 4}
+    for j in range(src_m.njnt):
+        k = dst[key(src_m, j)]
+        n = sizes.get(src_m.jnt_type[j], 1)
+        dst_d.qpos[dst_m.jnt_qposadr[k]:dst_m.jnt_qposadr[k] + n] = src_d.qpos[src_m.jnt_qposadr[j]:src_m.jnt_qposadr[j] + n]
+    plastic = mujoco.mjtState.mjSTATE_PLASTIC
+    buf = np.empty(mujoco.mj_stateSize(src_m, plastic))
+    if buf.size != mujoco.mj_stateSize(dst_m, plastic):
+        raise RuntimeError("clip and fish rods differ; cannot transfer the assembled state")
+    mujoco.mj_getState(src_m, src_d, buf, plastic)
+    mujoco.mj_setState(dst_m, dst_d, buf, plastic)
+
+
+def _align_fin(fish: FishModel, data: mujoco.MjData) -> None:
+    """Turns the fin (in its rivet's frame) so that it continues the clip's mean tip tangent in
+    the head's vertical plane through it: the rivet holds the fin in line with the body."""
+    m = fish.model
+    tangent = np.mean(list(fish.clip.tip_tangents(data).values()), axis=0)
+    x = tangent / np.linalg.norm(tangent)
+    up = np.array([0.0, 0.0, 1.0])
+    z = up - (up @ x) * x
+    z /= np.linalg.norm(z)
+    desired = np.column_stack([x, np.cross(z, x), z])
+    rivet = m.body("rivet_pos").id
+    r_rivet = data.xmat[rivet].reshape(3, 3)
+    rel = r_rivet.T @ desired
+    quat = np.empty(4)
+    mujoco.mju_mat2Quat(quat, rel.ravel())
+    m.body_quat[m.body("fin_root").id] = quat

@@ -1,0 +1,188 @@
+"""The fluid model term by term against closed forms, and against a plain per-panel implementation."""
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from hcm_swim import MATERIALS, RectangularSection, fluid
+from hcm_swim.clip_model import build_strip
+
+WATER = fluid.Water(density_kg_m3=1000.0, kinematic_viscosity_m2_s=1.0e-6)
+PLATE_XML = """
+<mujoco><option timestep="1e-3" integrator="discrete" gravity="0 0 0"/>
+<worldbody><body name="plate">
+  <joint name="x" type="slide" axis="1 0 0"/><joint name="y" type="slide" axis="0 1 0"/>
+  <joint name="z" type="slide" axis="0 0 1"/>
+  <geom type="box" size="0.02 0.0005 0.01" mass="0.01"/>
+</body></worldbody></mujoco>"""
+AREA, SPAN, CHORD = 0.04 * 0.02, 0.02, 0.04  # plate face area [m^2], span (z), chord (x) [m]
+
+
+def _plate(terms=fluid.FluidTerms(), drag_coefficient=1.98):
+    model = mujoco.MjModel.from_xml_string(PLATE_XML)
+    panels = fluid.rigid_panels(model.body("plate").id, np.zeros((1, 3)), np.array([[0.0, 1.0, 0.0]]),
+                                drag_coefficient * AREA, 2 * AREA, CHORD,
+                                fluid.strip_added_mass_kg(WATER, SPAN, CHORD), 0.0, "plate")
+    return model, mujoco.MjData(model), fluid.FluidModel(model, panels, WATER, terms)
+
+
+def _forces_at(velocity, terms):
+    model, data, fm = _plate(terms)
+    data.qvel[:] = velocity
+    mujoco.mj_step1(model, data)
+    return fm.apply(data)
+
+
+def test_normal_pressure_drag_is_half_rho_cd_a_v_squared():
+    # Hoerner: F = 1/2 rho C_D A v^2 against the motion, for a plate moving normal to itself.
+    v = 0.3
+    f = _forces_at([0.0, v, 0.0], fluid.FluidTerms(friction=False, added_mass=False, buoyancy=False))
+    expected = 0.5 * WATER.density_kg_m3 * 1.98 * AREA * v**2
+    np.testing.assert_allclose(f.drag[0], [0.0, -expected, 0.0], rtol=1e-12)
+    np.testing.assert_allclose(f.friction, 0.0)
+
+
+def test_tangential_skin_friction_is_blasius_on_both_faces():
+    # Blasius: C_f = 1.328 / sqrt(Re_L), F = 1/2 rho C_f (2 A) U^2 for a plate sliding along itself.
+    u = 0.2
+    f = _forces_at([u, 0.0, 0.0], fluid.FluidTerms(drag=False, added_mass=False, buoyancy=False))
+    c_f = 1.328 / math.sqrt(u * CHORD / WATER.kinematic_viscosity_m2_s)
+    expected = 0.5 * WATER.density_kg_m3 * c_f * 2 * AREA * u**2
+    np.testing.assert_allclose(f.friction[0], [-expected, 0.0, 0.0], rtol=1e-12)
+    np.testing.assert_allclose(f.drag, 0.0)  # no normal velocity, no pressure drag
+
+
+def test_added_mass_acts_along_the_normal_only():
+    # A constant force F accelerates the plate at F / (m + m_a) along its normal (m_a = rho pi s^2 c / 4)
+    # and at F / m along its face: the inertia goes through MuJoCo's mass matrix, read by the
+    # discrete integrator after mj_factorM.
+    force = 0.05
+    m_a = WATER.density_kg_m3 * math.pi * SPAN**2 / 4 * CHORD
+    for axis, mass in ((1, 0.01 + m_a), (0, 0.01), (2, 0.01)):
+        model, data, fm = _plate(fluid.FluidTerms(drag=False, friction=False, buoyancy=False))
+        data.qfrc_applied[:] = 0.0
+        mujoco.mj_step1(model, data)
+        fm.apply(data)
+        data.qfrc_applied[axis] += force
+        mujoco.mj_step2(model, data)
+        assert data.qacc[axis] == pytest.approx(force / mass, rel=1e-9)
+
+
+def test_buoyancy_is_rho_g_v_upwards():
+    model, data, fm = _plate(fluid.FluidTerms(drag=False, friction=False, added_mass=False))
+    fm.gravity = np.array([0.0, 0.0, -9.81])
+    fm.panels.volume_m3[:] = 2e-6
+    mujoco.mj_step1(model, data)
+    f = fm.apply(data)
+    np.testing.assert_allclose(f.buoyancy[0], [0.0, 0.0, 1000.0 * 9.81 * 2e-6])
+
+
+def _reference_forces(points_v, normals, panels, water):
+    """Plain per-panel loop of the drag and friction formulas (the vectorised model must agree)."""
+    out = []
+    for k, (v, n) in enumerate(zip(points_v, normals)):
+        v_n = float(np.dot(v, n))
+        drag = -0.5 * water.density_kg_m3 * panels.drag_area_m2[k] * abs(v_n) * v_n * n
+        v_t = v - v_n * n
+        speed = float(np.linalg.norm(v_t))
+        re = max(speed * panels.friction_length_m[k] / water.kinematic_viscosity_m2_s, 1.0)
+        friction = -0.5 * water.density_kg_m3 * (1.328 / math.sqrt(re)) * panels.wetted_area_m2[k] * speed * v_t
+        out.append(drag + friction)
+    return np.array(out)
+
+
+def test_vectorised_model_matches_a_per_panel_loop_on_a_bent_ribbon():
+    # A strip bent out of plane and moving: ribbon normals and velocities vary along it.
+    plastic = MATERIALS["plastic"]
+    n = 12
+    model = build_strip(0.1, 0.015, 0.381e-3, plastic, n, timestep_s=1e-3)
+    data = mujoco.MjData(model)
+    rng = np.random.default_rng(1)
+    data.qpos[:] = rng.normal(0.0, 2e-3, model.nq)
+    data.qvel[:] = rng.normal(0.0, 0.2, model.nv)
+    polyline = np.column_stack([np.linspace(0, 0.1, n + 1), np.zeros(n + 1), np.zeros(n + 1)])
+    panels = fluid.ribbon_panels(model, "strip", polyline, 0.015, 0.381e-3, 1.98, 0.1, WATER)
+    fm = fluid.FluidModel(model, panels, WATER, fluid.FluidTerms(added_mass=False, buoyancy=False))
+    mujoco.mj_step1(model, data)
+    f = fm.apply(data)
+    expected = _reference_forces(f.velocities, f.normals, panels, WATER)
+    np.testing.assert_allclose(f.total, expected, rtol=1e-10, atol=1e-14)
+    # Normals are unit vectors perpendicular to the local tangent.
+    np.testing.assert_allclose(np.linalg.norm(f.normals, axis=1), 1.0)
+    x = data.flexvert_xpos
+    tangents = x[panels.neighbours[:, 1]] - x[panels.neighbours[:, 0]]
+    assert np.max(np.abs(np.einsum("ki,ki->k", tangents, f.normals))) < 1e-12
+
+
+def _tip_frequency(water_on: bool, n=16, periods=2.5):
+    plastic = MATERIALS["plastic"]
+    length, width, thickness = 0.1, 0.015, 0.381e-3
+    model = build_strip(length, width, thickness, plastic, n, timestep_s=2e-4)
+    data = mujoco.MjData(model)
+    polyline = np.column_stack([np.linspace(0, length, n + 1), np.zeros(n + 1), np.zeros(n + 1)])
+    panels = fluid.ribbon_panels(model, "strip", polyline, width, thickness, 1.98, length, WATER)
+    fm = fluid.FluidModel(model, panels, WATER, fluid.FluidTerms(drag=False, friction=False, buoyancy=False,
+                                                                  added_mass=water_on))
+    x = np.linspace(0, length, n + 1)
+    shape = (x / length) ** 2 * (3 - x / length) / 2 * 1e-3
+    for i in range(2, n + 1):
+        body = model.body(f"strip_{i}").id
+        data.qpos[model.jnt_qposadr[model.body_jntadr[body] + 1]] = shape[i]
+    tip = model.body(f"strip_{n}").id
+    section = RectangularSection(width, thickness)
+    omega_vac = 1.8751**2 * math.sqrt(plastic.young_pa * section.weak_inertia_m4
+                                      / (plastic.density_kg_m3 * section.area_m2 * length**4))
+    m_ratio = 1.0 + WATER.density_kg_m3 * math.pi * width**2 / 4 / (plastic.density_kg_m3 * section.area_m2)
+    omega_guess = omega_vac / (math.sqrt(m_ratio) if water_on else 1.0)
+    ys, ts = [], []
+    for _ in range(int(periods * 2 * math.pi / omega_guess / model.opt.timestep)):
+        mujoco.mj_step1(model, data)
+        fm.apply(data)
+        mujoco.mj_step2(model, data)
+        ys.append(data.xpos[tip][1])
+        ts.append(data.time)
+    ys, ts = np.array(ys), np.array(ts)
+    up = np.flatnonzero((ys[:-1] < 0) & (ys[1:] >= 0))
+    assert len(up) >= 2
+    return 2 * math.pi / np.mean(np.diff(ts[up])), m_ratio
+
+
+def test_cantilever_in_water_slows_by_the_added_mass():
+    # Euler-Bernoulli with a distributed added mass m_a = rho pi h^2 / 4 on the rod's own rho A:
+    # omega_water / omega_vacuum = sqrt(rho A / (rho A + m_a)) = 0.193 for this strip (m_a/m = 25.8).
+    # The same discretisation in both runs cancels the rod's own O(1/N) frequency error; the
+    # added mass lumped at the vertices like the rod mass keeps the ratio exact up to the
+    # integrator's dispersion (< 1 % at 2e-4 s); 2 % is asserted.
+    omega_air, _ = _tip_frequency(False)
+    omega_water, m_ratio = _tip_frequency(True)
+    assert omega_water / omega_air == pytest.approx(1.0 / math.sqrt(m_ratio), rel=0.02)
+
+
+def test_plate_added_mass_factor():
+    # Blevins (1979) Table 14-2: K = 0.579 for a square plate, tending to the strip value 1.
+    assert fluid.plate_added_mass_factor(1.0) == pytest.approx(0.579)
+    assert fluid.plate_added_mass_factor(2.0) == pytest.approx(0.757)
+    assert 0.952 < fluid.plate_added_mass_factor(40.0) < 1.0
+    with pytest.raises(ValueError):
+        fluid.plate_added_mass_factor(0.5)
+
+
+def test_trailing_edge_force_is_lighthills_boundary_term():
+    # Lighthill (1971): at the trailing edge F = m w u n - 1/2 m w^2 tau (tau towards the edge, n
+    # its normal, u and w the edge velocity along them). A plate swimming forwards (u = -U) while
+    # moving sideways (w) is pushed forwards by -1/2 m w^2 tau and sideways by m w u n.
+    model, data, _ = _plate()
+    edge = fluid.TrailingEdge(model.body("plate").id, np.array([0.02, 0.0, 0.0]), np.array([1.0, 0.0, 0.0]),
+                              np.array([0.0, 1.0, 0.0]), 0.3)
+    empty = fluid.rigid_panels(model.body("plate").id, np.zeros((0, 3)), np.zeros((0, 3)), 0, 0, 1, 0, 0, "none")
+    fm = fluid.FluidModel(model, empty, WATER, fluid.FluidTerms(), trailing_edge=edge)
+    u, w = -0.25, 0.4
+    data.qvel[:] = [u, w, 0.0]
+    mujoco.mj_step1(model, data)
+    f = fm.apply(data)
+    np.testing.assert_allclose(f.trailing_edge, [-0.5 * 0.3 * w * w, 0.3 * w * u, 0.0], rtol=1e-12)
+    np.testing.assert_allclose(data.qfrc_applied, f.trailing_edge, rtol=1e-12)
+    off = fluid.FluidModel(model, empty, WATER, fluid.FluidTerms(trailing_edge=False), trailing_edge=edge)
+    np.testing.assert_allclose(off.apply(data).trailing_edge, 0.0)

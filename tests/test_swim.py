@@ -1,0 +1,181 @@
+"""Fish models, speed trials and their scenarios: what a user relies on."""
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from hcm_swim import analysis, fluid, stepping
+from hcm_swim.cli import main
+from hcm_swim.scenario import ScenarioError
+from hcm_swim.swim import Drive, TrialSettings, prepare, run_trial
+from hcm_swim.trial_scenario import fish_names, load_trial_scenario
+
+TRIALS = ("fig3_pneumatic_hcm", "fig3_pneumatic_reference", "fig4_servo")
+
+
+def _short(name, *overrides):
+    return load_trial_scenario(name, list(overrides))
+
+
+def _run(s, **settings):
+    return run_trial(s.design, s.drive, dataclasses.replace(s.settings, **settings), s.resolution, s.assembly,
+                     s.water, s.coefficients, s.terms)
+
+
+def _step_fish(s, iterations, steps=60):
+    fish, data = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    model = fish.model
+    model.opt.iterations = iterations
+    fm = fluid.FluidModel(model, fish.panels, s.water, s.terms, lateral_body=fish.head_id,
+                          trailing_edge=fish.trailing_edge)
+    data.ctrl[0] = data.ten_length[model.tendon("core_push").id] + 2e-3  # a push, to load the model
+    with stepping.quiet_mujoco_warnings():
+        for _ in range(steps):
+            mujoco.mj_step1(model, data)
+            fm.apply(data)
+            stepping.step2(model, data, "test", data.time)  # raises on a fatal warning
+    return data
+
+
+@pytest.mark.parametrize("name", TRIALS)
+def test_each_fish_compiles_and_steps_without_fatal_warnings(name):
+    # MuJoCo flags one non-fatal condition on these models: the discrete integrator's M+K
+    # pre-solve (its CG, capped by `iterations`) stops short on the post-buckled, added-mass
+    # augmented metric (mjWARN_INERTIA). The Newton solve that follows converges regardless: the
+    # state after 60 steps is the same at 30 and at 1000 iterations to round-off.
+    s = load_trial_scenario(name)
+    a, b = _step_fish(s, 30), _step_fish(s, 1000)
+    assert np.isfinite(a.qpos).all()
+    assert set(stepping.warning_counts(a)) <= {"mjWARN_INERTIA"}
+    np.testing.assert_allclose(a.qpos, b.qpos, rtol=0, atol=1e-9)
+    d = s.design  # the design's mass is the paper's: head + ribbon + fin
+    assert d.head.mass_kg + d.ribbon_mass_kg + d.fin.mass_kg == pytest.approx(d.mass_kg)
+
+
+def test_the_three_fish_ship():
+    assert set(TRIALS) <= set(fish_names())
+
+
+def test_no_actuation_from_rest_gives_no_drift():
+    # The assembled clip is in equilibrium; with the pressure off the fish must stay put.
+    s = _short("fig3_pneumatic_hcm")
+    r = run_trial(s.design, Drive(frequency_hz=1.3, pressure_pa=0.0), TrialSettings(duration_s=0.8, transient_s=0.0),
+                  s.resolution, s.assembly, s.water, s.coefficients, s.terms)
+    assert np.max(np.abs(r.head_xy_m)) < 2e-4  # m
+    assert np.max(np.abs(r.tail_angle_deg - r.tail_angle_deg[0])) < 1.0  # deg
+
+
+def test_trial_is_deterministic_and_mirror_symmetric():
+    # Starting from the mirror assembled state with the drive mirrored gives the mirror image
+    # (y -> -y, yaw -> -yaw, psi -> -psi): the model has no built-in handedness. And a run repeated
+    # gives the same numbers.
+    s = _short("fig4_servo")
+    a = _run(s, duration_s=0.5, transient_s=0.0)
+    b = _run(s, duration_s=0.5, transient_s=0.0)
+    m = _run(s, duration_s=0.5, transient_s=0.0, mirror=True)
+    np.testing.assert_array_equal(a.head_xy_m, b.head_xy_m)
+    np.testing.assert_array_equal(a.tail_angle_deg, b.tail_angle_deg)
+    np.testing.assert_allclose(m.head_xy_m[:, 0], a.head_xy_m[:, 0], atol=2e-5)
+    np.testing.assert_allclose(m.head_xy_m[:, 1], -a.head_xy_m[:, 1], atol=2e-5)
+    np.testing.assert_allclose(m.tail_angle_deg, -a.tail_angle_deg, atol=0.2)
+    np.testing.assert_allclose(m.head_yaw_rad, -a.head_yaw_rad, atol=2e-3)
+
+
+def test_servo_fish_snaps_once_per_half_period_after_start_up():
+    # Free fish at the scenario's 3 Hz: after the first period, the clip snaps once in every half
+    # period (one tail zero crossing each), and the tail spans about +-psi_l (mechanism 25.9 deg;
+    # in water it overshoots to ~+-40 deg, measured).
+    s = _short("fig4_servo")
+    r = _run(s, duration_s=1.4, transient_s=0.0)
+    f = s.drive.frequency_hz
+    t, psi = r.time_s, r.tail_angle_deg
+    crossings = t[np.flatnonzero(np.diff(np.sign(psi)) != 0)]
+    half_periods = np.floor(crossings[crossings > 1.0 / f] * 2 * f).astype(int)
+    assert list(half_periods) == list(range(2, 9))  # 1.4 s = 8.4 half periods
+    assert 25 < np.max(np.abs(psi[t > 1.0 / f])) < 60
+
+
+def test_tail_swings_opposite_to_the_core_centre_push():
+    # Head held. In the first half period the horn drives the core ends to one side, i.e. the
+    # core centre to the other side relative to them (the paper's horn pushes the core area);
+    # the clip snaps and the tail ends up on the core ends' side: opposite to the core-centre push.
+    s = _short("fig4_servo", "trial.tethered=true")
+    r = _run(s, duration_s=0.4, transient_s=0.0)
+    horn_side = np.sign(r.drive_signal[np.argmax(np.abs(r.drive_signal[: len(r.time_s) // 2]))])
+    assert np.sign(r.tail_angle_deg[0]) == -horn_side  # starts on the other side
+    assert np.sign(r.tail_angle_deg[-1]) == horn_side
+    assert np.max(np.abs(r.tail_angle_deg[r.time_s > 0.25])) > 20
+
+
+def test_tethered_trial_reports_no_speed():
+    s = _short("fig4_servo", "trial.tethered=true")
+    r = _run(s, duration_s=0.7, transient_s=0.0)
+    assert r.summary.speed_m_s == 0.0
+
+
+def test_steady_window_takes_whole_periods_after_the_transient():
+    t = np.linspace(0, 10, 10001)
+    start, end, periods = analysis.steady_window(t, 1.3, 3.0)
+    assert start == pytest.approx(4 / 1.3)
+    assert periods == 9 and end == pytest.approx(13 / 1.3)
+
+
+def test_speed_of_a_synthetic_track():
+    # A head moving at 0.2 m/s with a 1 cm lateral recoil at the tail-beat frequency: the
+    # period-averaged track removes the recoil, the speed is 0.2 m/s and the path is straight.
+    f, u = 2.0, 0.2
+    t = np.arange(0, 6, 1e-3)
+    xy = np.column_stack([-u * t, 0.01 * np.sin(2 * math.pi * f * t)])
+    psi = 30 * np.sin(2 * math.pi * f * t)
+    s = analysis.summarize(t, xy, 0.05 * np.sin(2 * math.pi * f * t), psi, 0.02 * np.sin(2 * math.pi * f * t), f, 1.0, 0.2)
+    assert s.speed_m_s == pytest.approx(u, rel=1e-3)
+    assert s.straightness == pytest.approx(1.0, abs=1e-3)
+    assert s.tail_angle_amplitude_deg == pytest.approx(30, rel=1e-3)
+    assert s.tail_peak_angular_speed_deg_s == pytest.approx(2 * math.pi * f * 30, rel=1e-3)
+    assert s.tail_beat_amplitude_m == pytest.approx(0.04, rel=1e-3)
+    assert s.strouhal == pytest.approx(f * 0.04 / u, rel=1e-3)
+    assert s.crossings_per_period == pytest.approx(2, abs=0.3)
+
+
+@pytest.mark.parametrize("overrides, message", [
+    (["trial.fish=nemo"], "unknown fish 'nemo'"),
+    (["drive.pressure_kpa=-10"], "drive.pressure_kpa must be >= 0"),
+    (["drive.pressure_kpa=0"], "drive.pressure_kpa must be > 0 for a pneumatic fish"),
+    (["drive.frequency_hz=0"], "drive.frequency_hz must be > 0"),
+    (["drive.speed=3"], "unknown key drive.speed"),
+    (["fin.chord_mm=-5"], "fin.chord_mm must be > 0"),
+    (["fish.mass_g=1"], "leaves no mass for the head"),
+    (["trial.duration_s=3.5"], "holds no whole tail-beat period"),
+    (["trial.duration_s=0.5"], "trial.transient_s must be in"),
+])
+def test_bad_trial_scenarios_give_one_clear_error(overrides, message):
+    with pytest.raises(ScenarioError, match=message):
+        load_trial_scenario("fig3_pneumatic_hcm", overrides)
+
+
+def test_bad_trial_on_the_command_line_is_one_line(capsys):
+    assert main(["trial", "fig3_pneumatic_hcm", "--set", "drive.frequency_hz=0"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("hcm-swim: error: drive.frequency_hz")
+    assert main(["trial", "hcm_pneumatic_body"]) == 2
+    assert "not a trial scenario" in capsys.readouterr().err
+
+
+def test_trial_json_and_out_folder(tmp_path, capsys):
+    import json
+    assert main(["trial", "fig4_servo", "--duration", "0.7", "--set", "trial.transient_s=0", "--json",
+                 "--out", str(tmp_path)]) == 0
+    record = json.loads(capsys.readouterr().out)
+    for key in ("speed_bl_s", "speed_cm_s", "body_length_m", "frequency_hz", "tail_peak_angular_speed_deg_s",
+                "strouhal", "sim_time_s", "wall_time_s", "mujoco_version", "scenario"):
+        assert key in record
+    assert record["sim_time_s"] == pytest.approx(0.7)
+    assert record["scenario"]["drive"]["frequency_hz"] == 3.0
+    saved = json.loads((tmp_path / "result.json").read_text())
+    assert saved["speed_cm_s"] == record["speed_cm_s"]
+    with np.load(tmp_path / "timeseries.npz") as z:
+        assert z["time_s"][-1] == pytest.approx(0.7)
+    assert not list(tmp_path.glob(".*"))  # no temporary files left behind
