@@ -7,9 +7,16 @@ Public API (see README.md):
   build_clip, Resolution, ClipOptions, ClipModel    -- the MuJoCo model (MjSpec)
   assemble, AssemblySettings, AssembledState        -- closing the clip, cached stable states
   run_mechanism, run_mechanism_scenario, MechanismResult, SnapSettings
+  load_trial_scenario, TrialScenario                -- speed-trial scenarios (models/<fish>/fish.toml)
+  run_trial, run_trial_scenario, TrialResult, Drive, TrialSettings   -- speed trials
+  FluidModel, Water, FluidTerms, FluidCoefficients  -- the quasi-steady water model
 """
 
-from hcm_swim.api import run_mechanism_scenario, scenario_theory
+from hcm_swim.api import run_mechanism_scenario, run_trial_scenario, scenario_theory
+from hcm_swim.fish_model import FishDesign, FluidCoefficients, build_fish
+from hcm_swim.fluid import FluidModel, FluidTerms, Water
+from hcm_swim.swim import Drive, TrialResult, TrialSettings, run_trial
+from hcm_swim.trial_scenario import TrialScenario, load_trial_scenario
 from hcm_swim.assembly import AssembledState, AssemblySettings, assemble
 from hcm_swim.clip_model import ClipModel, ClipOptions, Resolution, build_clip
 from hcm_swim.geometry import RectangularSection, RibbonGeometry
@@ -25,5 +32,7 @@ __all__ = [
     "RibbonGeometry", "ScenarioError", "SimulationDiverged", "SnapSettings", "TheoryResult",
     "assemble", "build_clip", "design_map", "load_scenario", "material_by_name", "run_mechanism",
     "run_mechanism_scenario", "scenario_theory", "theory",
+    "Drive", "FishDesign", "FluidCoefficients", "FluidModel", "FluidTerms", "TrialResult", "TrialScenario",
+    "TrialSettings", "Water", "build_fish", "load_trial_scenario", "run_trial", "run_trial_scenario",
 ]
 __version__ = "0.1.0"

@@ -48,15 +48,24 @@ def warning_counts(data: mujoco.MjData) -> dict[str, int]:
     return {mujoco.mjtWarning(i).name: int(w.number) for i, w in enumerate(data.warning) if w.number}
 
 
+_quiet_depth = 0
+
+
 @contextlib.contextmanager
 def quiet_mujoco_warnings() -> Iterator[None]:
     """Keeps MuJoCo's per-step warning text off stderr (the counters in mjData.warning still count,
-    and fatal ones still raise through ``check``); restores MuJoCo's default printer afterwards."""
-    mujoco.set_mju_user_warning(lambda message: None)
+    and fatal ones still raise through ``check``); restores MuJoCo's default printer afterwards.
+    Nests."""
+    global _quiet_depth
+    if _quiet_depth == 0:
+        mujoco.set_mju_user_warning(lambda message: None)
+    _quiet_depth += 1
     try:
         yield
     finally:
-        mujoco.set_mju_user_warning(None)
+        _quiet_depth -= 1
+        if _quiet_depth == 0:
+            mujoco.set_mju_user_warning(None)
 
 
 class ElasticEnergyMeter:

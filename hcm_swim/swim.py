@@ -96,6 +96,11 @@ def prepare(design: FishDesign, resolution: Resolution = Resolution(),
             use_cache: bool = True, mirror: bool = False) -> tuple[FishModel, mujoco.MjData]:
     """Builds the fish and puts it in its assembled state (the clip's cached state, ``assembly.py``;
     ``mirror`` picks the other one)."""
+    with stepping.quiet_mujoco_warnings():
+        return _prepare(design, resolution, assembly, tethered, water, coefficients, use_cache, mirror)
+
+
+def _prepare(design, resolution, assembly, tethered, water, coefficients, use_cache, mirror):
     fish = build_fish(design, resolution, tethered=tethered, water=water, coefficients=coefficients)
     data = mujoco.MjData(fish.model)
     if design.prestressed:
@@ -118,6 +123,13 @@ def run_trial(design: FishDesign, drive: Drive, settings: TrialSettings = TrialS
               terms: fluid.FluidTerms = fluid.FluidTerms(), use_cache: bool = True,
               progress: Callable[[float], None] | None = None) -> TrialResult:
     """Runs one speed trial; ``progress`` is called with the simulated time now and then."""
+    with stepping.quiet_mujoco_warnings():
+        return _run_trial(design, drive, settings, resolution, assembly, water, coefficients, terms, use_cache,
+                          progress)
+
+
+def _run_trial(design, drive, settings, resolution, assembly, water, coefficients, terms, use_cache,
+               progress) -> TrialResult:
     t_wall = time.perf_counter()
     fish, data = prepare(design, resolution, assembly, settings.tethered, water, coefficients, use_cache,
                          settings.mirror)
@@ -146,18 +158,17 @@ def run_trial(design: FishDesign, drive: Drive, settings: TrialSettings = TrialS
 
     record(0)
     j = 1
-    with stepping.quiet_mujoco_warnings():
-        for i in range(steps):
-            t0 = data.time
-            mujoco.mj_step1(m, data)
-            fluid_model.apply(data)
-            data.ctrl[0] = drv.advance(t0, dt)
-            stepping.step2(m, data, "trial", t0)
-            if (i + 1) % settings.record_every == 0 and j < n_rec:
-                record(j)
-                j += 1
-            if progress is not None and ((i + 1) % 200 == 0 or i + 1 == steps):
-                progress(data.time)
+    for i in range(steps):
+        t0 = data.time
+        mujoco.mj_step1(m, data)
+        fluid_model.apply(data)
+        data.ctrl[0] = drv.advance(t0, dt)
+        stepping.step2(m, data, "trial", t0)
+        if (i + 1) % settings.record_every == 0 and j < n_rec:
+            record(j)
+            j += 1
+        if progress is not None and ((i + 1) % 200 == 0 or i + 1 == steps):
+            progress(data.time)
     for k in rec:
         rec[k] = rec[k][:j]
     rec_xy = rec_xy[:j]

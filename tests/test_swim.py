@@ -179,3 +179,20 @@ def test_trial_json_and_out_folder(tmp_path, capsys):
     with np.load(tmp_path / "timeseries.npz") as z:
         assert z["time_s"][-1] == pytest.approx(0.7)
     assert not list(tmp_path.glob(".*"))  # no temporary files left behind
+
+
+@pytest.mark.parametrize("name", TRIALS)
+def test_shipped_fish_mjcf_loads_with_its_tank_scene(name):
+    # models/<fish>/scene.xml includes fish.xml (robot and scene apart) and compiles; its keyframe
+    # is the assembled fish. The keyframe holds qpos only (no rod frames): the pneumatic fish step
+    # from it; the servo fish's strongly twisted clip does not (README of each model).
+    from hcm_swim.trial_scenario import MODEL_DIR
+    model = mujoco.MjModel.from_xml_path(str(MODEL_DIR / name / "scene.xml"))
+    assert model.body("head").id > 0 and model.body("fin").id > 0 and model.nkey == 1
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    if name != "fig4_servo":
+        with stepping.quiet_mujoco_warnings():
+            for _ in range(100):
+                stepping.step(model, data, "viewer check")
+        assert np.isfinite(data.qpos).all()
