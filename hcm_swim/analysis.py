@@ -9,7 +9,10 @@ Definitions (docs/swimming.md):
 * straightness: net displacement / path length of that track (1 for a straight path);
 * yaw: peak-to-peak of the head's yaw about its period average, median over periods;
 * tail angle psi_l(t): the clip's tip tangent against the head axis; amplitude = half its
-  peak-to-peak; peak angular speed = max |dpsi/dt| in each period, median over periods;
+  peak-to-peak; peak angular speed = max |dpsi/dt| in each period, median over periods; swing
+  speed = 80 % of a half period's swing (from the angle at its start to its far extreme) over the
+  10-90 % time of that swing, median over half periods (the snap's mean speed, which unlike the
+  peak does not pick up the fastest wiggle);
 * tail-beat amplitude A: peak-to-peak lateral excursion of the fin's trailing edge in the head
   frame, median over periods; Strouhal number St = f A / U;
 * crossings: zero crossings of psi_l per period (2 when the tail swings to each side once).
@@ -34,6 +37,7 @@ class TrialSummary:
     tail_angle_min_deg: float
     tail_angle_max_deg: float
     tail_peak_angular_speed_deg_s: float
+    tail_swing_speed_deg_s: float
     tail_beat_amplitude_m: float
     strouhal: float
     crossings_per_period: float
@@ -94,6 +98,13 @@ def summarize(time_s: np.ndarray, head_xy_m: np.ndarray, head_yaw_rad: np.ndarra
         sy = sel[: len(yaw_detrended)]
         if sy.any():
             p2p_yaw.append(float(np.ptp(yaw_detrended[sy])))
+    swings = []
+    for k in range(2 * periods):
+        a, b = start + k / (2 * frequency_hz), start + (k + 1) / (2 * frequency_hz)
+        sel = np.flatnonzero((time_s >= a - 1e-9) & (time_s < b - 1e-9))
+        swing = _swing_speed(time_s[sel], tail_angle_deg[sel])
+        if swing is not None:
+            swings.append(swing)
     psi = tail_angle_deg[w]
     crossings = int(np.sum(np.diff(np.sign(psi - 0.0)) != 0))
     amplitude_te = float(np.median(p2p_te))
@@ -104,10 +115,27 @@ def summarize(time_s: np.ndarray, head_xy_m: np.ndarray, head_yaw_rad: np.ndarra
         yaw_peak_to_peak_deg=math.degrees(float(np.median(p2p_yaw))) if p2p_yaw else float("nan"),
         tail_angle_amplitude_deg=0.5 * float(np.ptp(psi)), tail_angle_min_deg=float(psi.min()),
         tail_angle_max_deg=float(psi.max()), tail_peak_angular_speed_deg_s=float(np.median(peak_rate)),
+        tail_swing_speed_deg_s=float(np.median(swings)) if swings else 0.0,
         tail_beat_amplitude_m=amplitude_te,
         strouhal=frequency_hz * amplitude_te / speed if speed > 0 else float("inf"),
         crossings_per_period=crossings / periods, frequency_hz=frequency_hz, body_length_m=body_length_m,
         window_start_s=start, window_end_s=end, periods=periods)
+
+
+def _swing_speed(t: np.ndarray, psi: np.ndarray) -> float | None:
+    """0.8 |swing| / (t90 - t10) of the swing from psi[0] to the far extreme [deg/s]."""
+    if len(psi) < 3:
+        return None
+    far = int(np.argmax(np.abs(psi - psi[0])))
+    swing = psi[far] - psi[0]
+    if abs(swing) < 1e-6 or far == 0:
+        return None
+    progress = (psi[: far + 1] - psi[0]) / swing
+    i10 = int(np.argmax(progress >= 0.1))
+    i90 = int(np.argmax(progress >= 0.9))
+    if i90 <= i10:
+        return None
+    return 0.8 * abs(swing) / (t[i90] - t[i10])
 
 
 def _moving_average(x: np.ndarray, n: int) -> np.ndarray:

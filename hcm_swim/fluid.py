@@ -163,6 +163,47 @@ def strip_added_mass_kg(water: Water, span_m: float, length_m) -> np.ndarray:
     return water.density_kg_m3 * np.pi * span_m**2 / 4.0 * np.asarray(length_m, dtype=float)
 
 
+def _dof_chains(model: mujoco.MjModel, bodies: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For each body: the DOFs that move it (its own and its ancestors'), padded with the dummy
+    index nv to a common length C, and for every pair (a, b) of them the index of entry
+    (max, min) in MuJoCo's CSR mass matrix ``mjData.M`` (lower triangle; a dummy index one past
+its end for upper-triangle
+    and padding pairs, so that a symmetric outer product is added once). Also the bodies whose
+    DOFs MuJoCo stores as decoupled ("simple" bodies: slides on a child of the world, whose mass
+    matrix block is diagonal), where an added mass along a normal that no slide is aligned with
+    cannot be represented."""
+    chains = []
+    for b in bodies:
+        body = int(b)
+        while body > 0 and model.body_dofnum[body] == 0:
+            body = int(model.body_parentid[body])
+        chain = []
+        dof = int(model.body_dofadr[body] + model.body_dofnum[body] - 1) if body > 0 else -1
+        while dof >= 0:
+            chain.append(dof)
+            dof = int(model.dof_parentid[dof])
+        chains.append(chain)
+    width = max((len(c) for c in chains), default=0)
+    padded = np.array([c + [model.nv] * (width - len(c)) for c in chains], dtype=int).reshape(len(chains), width)
+    entry = {}
+    for row in range(model.nv):
+        adr = model.M_rowadr[row]
+        for i in range(model.M_rownnz[row]):
+            entry[(row, int(model.M_colind[adr + i]))] = adr + i
+    n_entries = int(model.M_rowadr[-1] + model.M_rownnz[-1]) if model.nv else 0  # len(mjData.M)
+    index = np.full((len(chains), width, width), n_entries, dtype=int)
+    missing = set()
+    for k, chain in enumerate(padded):
+        for a, da in enumerate(chain):
+            for b, db in enumerate(chain):
+                if da < model.nv and db < model.nv and da >= db:
+                    if (int(da), int(db)) in entry:
+                        index[k, a, b] = entry[(int(da), int(db))]
+                    else:
+                        missing.add(int(bodies[k]))
+    return padded, index, sorted(missing)
+
+
 # Added mass of a rectangular plate a x b (a <= b) moving normal to itself, K rho pi a^2 b / 4, as a
 # fraction K of the strip-theory value (Blevins, Formulas for Natural Frequency and Mode Shape,
 # 1979, Table 14-2; the same values in Brennen, A Review of Added Mass and Fluid Inertial Forces,
@@ -209,19 +250,30 @@ class FluidModel:
 
     def __init__(self, model: mujoco.MjModel, panels: PanelSet, water: Water = Water(),
                  terms: FluidTerms = FluidTerms(), lateral_body: int = 0,
-                 trailing_edge: TrailingEdge | None = None):
+                 trailing_edge: TrailingEdge | None = None, allow_decoupled_dofs: bool = False):
         self.model, self.panels, self.water, self.terms = model, panels, water, terms
         self.trailing_edge = trailing_edge
         self._jac_te = np.zeros((3, model.nv))
         self.lateral_body = lateral_body
         k = len(panels)
         self._jac = np.zeros((k, 3, model.nv))
-        self._jacp = np.zeros((3, model.nv))
         self._prev_normals: np.ndarray | None = None
         self._prev_time = None
-        # CSR entries of M (lower triangle, ancestors only), for the added-mass update.
-        rows = np.repeat(np.arange(model.nv), model.M_rownnz)
-        self._m_rows, self._m_cols = rows, model.M_colind.copy()
+        self._chains, self._m_index, decoupled = _dof_chains(model, panels.body)
+        # Joint of each chain DOF (index njnt for padding) and whether it is a hinge; None when a
+        # chain holds a ball or free joint (then mj_jac computes the Jacobians).
+        dof_joint = np.r_[model.dof_jntid, model.njnt]
+        self._chain_joints = dof_joint[self._chains]
+        types = np.r_[model.jnt_type, mujoco.mjtJoint.mjJNT_SLIDE][self._chain_joints]
+        simple = np.isin(types, (mujoco.mjtJoint.mjJNT_SLIDE, mujoco.mjtJoint.mjJNT_HINGE)).all()
+        self._hinge = (types == mujoco.mjtJoint.mjJNT_HINGE) if simple else None
+        if decoupled and terms.added_mass and not allow_decoupled_dofs:
+            names = ", ".join(model.body(b).name or str(b) for b in decoupled[:3])
+            raise ValueError(
+                f"added mass needs the DOFs of body {names} coupled in MuJoCo's mass matrix, but "
+                "MuJoCo stores them decoupled (slides on a child of the world): mount the bodies "
+                "under a moving parent, or pass allow_decoupled_dofs=True to drop the couplings "
+                "between their slides (exact only for normals along a slide axis)")
         self.gravity = model.opt.gravity.copy()
         self.last: FluidForces | None = None
 
@@ -254,10 +306,8 @@ class FluidModel:
         m, p, terms = self.model, self.panels, self.terms
         rho, nu = self.water.density_kg_m3, self.water.kinematic_viscosity_m2_s
         points, normals = self.points_and_normals(data)
-        for k in range(len(p)):
-            mujoco.mj_jac(m, data, self._jacp, None, points[k], int(p.body[k]))
-            self._jac[k] = self._jacp
-        vel = self._jac @ data.qvel  # (K, 3)
+        jac_c = self._chain_jacobians(data, points)  # (K, 3, C)
+        vel = np.einsum("kic,kc->ki", jac_c, np.r_[data.qvel, 0.0][self._chains])  # (K, 3)
         v_n = np.einsum("ki,ki->k", vel, normals)
         zero = np.zeros_like(vel)
         drag = -0.5 * rho * (p.drag_area_m2 * np.abs(v_n) * v_n)[:, None] * normals if terms.drag else zero
@@ -276,9 +326,10 @@ class FluidModel:
                 momentum = -p.added_mass_kg[:, None] * (
                     np.einsum("ki,ki->k", n_dot, vel)[:, None] * normals + v_n[:, None] * n_dot)
             self._prev_normals, self._prev_time = normals, data.time
-            jn = np.einsum("ki,kiv->kv", normals, self._jac)  # (K, nv)
-            added = jn.T @ (p.added_mass_kg[:, None] * jn)
-            data.M[:] += added[self._m_rows, self._m_cols]
+            jn = np.einsum("ki,kic->kc", normals, jac_c)  # (K, C)
+            outer = p.added_mass_kg[:, None, None] * jn[:, :, None] * jn[:, None, :]
+            n = len(data.M)
+            data.M[:] += np.bincount(self._m_index.ravel(), outer.ravel(), minlength=n + 1)[:n]
             mujoco.mj_factorM(m, data)
         gnorm = np.linalg.norm(self.gravity)
         if terms.buoyancy and gnorm > 0:
@@ -286,12 +337,30 @@ class FluidModel:
         else:
             buoy = zero
         total = drag + friction + momentum + buoy
-        data.qfrc_applied[:] = np.einsum("kiv,ki->v", self._jac, total)
+        generalized = np.einsum("kic,ki->kc", jac_c, total)
+        data.qfrc_applied[:] = np.bincount(self._chains.ravel(), generalized.ravel(), minlength=m.nv + 1)[: m.nv]
         te_force = np.zeros(3)
         if terms.trailing_edge and self.trailing_edge is not None:
             te_force = self._trailing_edge_force(data)
         self.last = FluidForces(drag, friction, momentum, buoy, points, normals, vel, te_force)
         return self.last
+
+    def _chain_jacobians(self, data: mujoco.MjData, points: np.ndarray) -> np.ndarray:
+        """Translational Jacobians of the panel points restricted to their chains' DOFs (K, 3, C).
+
+        Only the DOFs on a panel's kinematic chain move it. With slide and hinge joints only (the
+        fish), each column is the joint's world axis (slide) or axis x (point - anchor) (hinge),
+        vectorised; otherwise mj_jac per panel. A dummy column (index nv, zero) pads short chains.
+        """
+        if self._hinge is None:
+            for k in range(len(self.panels)):
+                mujoco.mj_jac(self.model, data, self._jac[k], None, points[k], int(self.panels.body[k]))
+            jac = np.concatenate([self._jac, np.zeros((len(self.panels), 3, 1))], axis=2)
+            return np.take_along_axis(jac, self._chains[:, None, :], axis=2)
+        axes = np.r_[data.xaxis, np.zeros((1, 3))][self._chain_joints]  # (K, C, 3)
+        anchors = np.r_[data.xanchor, np.zeros((1, 3))][self._chain_joints]
+        columns = np.where(self._hinge[:, :, None], np.cross(axes, points[:, None, :] - anchors), axes)
+        return columns.transpose(0, 2, 1)
 
     def _trailing_edge_force(self, data: mujoco.MjData) -> np.ndarray:
         te = self.trailing_edge

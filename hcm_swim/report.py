@@ -38,6 +38,7 @@ def trial_record(scenario: TrialScenario, result: TrialResult) -> dict[str, Any]
         "body_length_m": s["body_length_m"],
         "frequency_hz": s["frequency_hz"],
         "tail_peak_angular_speed_deg_s": s["tail_peak_angular_speed_deg_s"],
+        "tail_swing_speed_deg_s": s["tail_swing_speed_deg_s"],
         "strouhal": s["strouhal"],
         "sim_time_s": float(result.time_s[-1]),
         "wall_time_s": result.wall_time_s,
@@ -72,6 +73,7 @@ def format_trial(record: dict[str, Any]) -> str:
              f"  {'speed [cm/s]':34s} {_f(record['speed_cm_s']):>12s} {_f(record['paper_speed_cm_s']):>12s}",
              f"  {'tail peak angular speed [deg/s]':34s} {_f(record['tail_peak_angular_speed_deg_s']):>12s} "
              f"{_f(record['paper_tail_peak_angular_speed_deg_s']):>12s}",
+             f"  {'tail swing speed (10-90 %) [deg/s]':34s} {_f(s['tail_swing_speed_deg_s']):>12s}",
              f"  {'tail angle range [deg]':34s} {s['tail_angle_min_deg']:+6.1f} .. {s['tail_angle_max_deg']:+.1f}",
              f"  {'tail zero crossings per period':34s} {_f(s['crossings_per_period']):>12s}",
              f"  {'tail-beat amplitude [cm]':34s} {_f(100 * s['tail_beat_amplitude_m']):>12s}",
@@ -83,12 +85,13 @@ def format_trial(record: dict[str, Any]) -> str:
 
 def format_reproduce(table: dict[str, Any]) -> str:
     head = (f"{'trial':28s} {'BL/s sim':>9s} {'paper':>7s} {'cm/s sim':>9s} {'paper':>7s} {'rel.err':>8s} "
-            f"{'tail deg/s':>10s} {'paper':>7s} {'St':>6s} {'wall s':>7s}")
+            f"{'tail peak/swing deg/s':>22s} {'paper':>7s} {'St':>6s} {'wall s':>7s}")
     lines = [head, "-" * len(head)]
     for r in table["trials"]:
         lines.append(f"{r['name']:28s} {_f(r['speed_bl_s']):>9s} {_f(r['paper_speed_bl_s']):>7s} "
                      f"{_f(r['speed_cm_s']):>9s} {_f(r['paper_speed_cm_s']):>7s} "
-                     f"{_pct(r['rel_error']):>8s} {_f(r['tail_peak_angular_speed_deg_s']):>10s} "
+                     f"{_pct(r['rel_error']):>8s} "
+                     f"{_f(r['tail_peak_angular_speed_deg_s']) + ' / ' + _f(r['tail_swing_speed_deg_s']):>22s} "
                      f"{_f(r['paper_tail_peak_angular_speed_deg_s']):>7s} {_f(r['strouhal']):>6s} "
                      f"{r['wall_time_s']:7.1f}")
     lines.append(f"HCM / reference speed ratio: {_f(table['hcm_reference_speed_ratio'])} "

@@ -13,7 +13,7 @@ from hcm_swim.stepping import ElasticEnergyMeter
 
 PNEUMATIC = RibbonGeometry(-3.0, 6.0, 0.175, 0.015, 0.381e-3)
 PLASTIC = MATERIALS["plastic"]
-MODELS = sorted(pathlib.Path(__file__).resolve().parent.parent.glob("models/*/*.xml"))
+MODELS = sorted((pathlib.Path(__file__).resolve().parent.parent / "models").glob("hcm_*/*.xml"))  # clip models; the fish: test_swim.py
 
 
 @pytest.fixture(scope="module")

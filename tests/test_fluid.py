@@ -25,7 +25,9 @@ def _plate(terms=fluid.FluidTerms(), drag_coefficient=1.98):
     panels = fluid.rigid_panels(model.body("plate").id, np.zeros((1, 3)), np.array([[0.0, 1.0, 0.0]]),
                                 drag_coefficient * AREA, 2 * AREA, CHORD,
                                 fluid.strip_added_mass_kg(WATER, SPAN, CHORD), 0.0, "plate")
-    return model, mujoco.MjData(model), fluid.FluidModel(model, panels, WATER, terms)
+    # The plate's slides hang on the world, so MuJoCo keeps them decoupled in M; its normal is
+    # along the y slide, so no coupling is lost.
+    return model, mujoco.MjData(model), fluid.FluidModel(model, panels, WATER, terms, allow_decoupled_dofs=True)
 
 
 def _forces_at(velocity, terms):
@@ -123,8 +125,10 @@ def _tip_frequency(water_on: bool, n=16, periods=2.5):
     data = mujoco.MjData(model)
     polyline = np.column_stack([np.linspace(0, length, n + 1), np.zeros(n + 1), np.zeros(n + 1)])
     panels = fluid.ribbon_panels(model, "strip", polyline, width, thickness, 1.98, length, WATER)
+    # The strip's vertex slides hang on the world (decoupled in MuJoCo's M): the x-y coupling of
+    # m_a n n^T is dropped, ~(1e-3 / 0.1)^2 of m_a for this 1 mm tip deflection.
     fm = fluid.FluidModel(model, panels, WATER, fluid.FluidTerms(drag=False, friction=False, buoyancy=False,
-                                                                  added_mass=water_on))
+                                                                  added_mass=water_on), allow_decoupled_dofs=True)
     x = np.linspace(0, length, n + 1)
     shape = (x / length) ** 2 * (3 - x / length) / 2 * 1e-3
     for i in range(2, n + 1):
@@ -160,6 +164,14 @@ def test_cantilever_in_water_slows_by_the_added_mass():
     assert omega_water / omega_air == pytest.approx(1.0 / math.sqrt(m_ratio), rel=0.02)
 
 
+def test_added_mass_on_decoupled_dofs_is_refused_unless_allowed():
+    model = mujoco.MjModel.from_xml_string(PLATE_XML)
+    panels = fluid.rigid_panels(model.body("plate").id, np.zeros((1, 3)), np.array([[0.0, 1.0, 0.0]]),
+                                1e-3, 1e-3, 0.04, 0.01, 0.0, "plate")
+    with pytest.raises(ValueError, match="decoupled"):
+        fluid.FluidModel(model, panels, WATER)
+
+
 def test_plate_added_mass_factor():
     # Blevins (1979) Table 14-2: K = 0.579 for a square plate, tending to the strip value 1.
     assert fluid.plate_added_mass_factor(1.0) == pytest.approx(0.579)
@@ -177,12 +189,13 @@ def test_trailing_edge_force_is_lighthills_boundary_term():
     edge = fluid.TrailingEdge(model.body("plate").id, np.array([0.02, 0.0, 0.0]), np.array([1.0, 0.0, 0.0]),
                               np.array([0.0, 1.0, 0.0]), 0.3)
     empty = fluid.rigid_panels(model.body("plate").id, np.zeros((0, 3)), np.zeros((0, 3)), 0, 0, 1, 0, 0, "none")
-    fm = fluid.FluidModel(model, empty, WATER, fluid.FluidTerms(), trailing_edge=edge)
+    fm = fluid.FluidModel(model, empty, WATER, fluid.FluidTerms(), trailing_edge=edge, allow_decoupled_dofs=True)
     u, w = -0.25, 0.4
     data.qvel[:] = [u, w, 0.0]
     mujoco.mj_step1(model, data)
     f = fm.apply(data)
     np.testing.assert_allclose(f.trailing_edge, [-0.5 * 0.3 * w * w, 0.3 * w * u, 0.0], rtol=1e-12)
     np.testing.assert_allclose(data.qfrc_applied, f.trailing_edge, rtol=1e-12)
-    off = fluid.FluidModel(model, empty, WATER, fluid.FluidTerms(trailing_edge=False), trailing_edge=edge)
+    off = fluid.FluidModel(model, empty, WATER, fluid.FluidTerms(trailing_edge=False), trailing_edge=edge,
+                           allow_decoupled_dofs=True)
     np.testing.assert_allclose(off.apply(data).trailing_edge, 0.0)

@@ -129,12 +129,14 @@ def test_speed_of_a_synthetic_track():
     f, u = 2.0, 0.2
     t = np.arange(0, 6, 1e-3)
     xy = np.column_stack([-u * t, 0.01 * np.sin(2 * math.pi * f * t)])
-    psi = 30 * np.sin(2 * math.pi * f * t)
+    psi = -30 * np.cos(2 * math.pi * f * t)  # at an extreme when each half period starts
     s = analysis.summarize(t, xy, 0.05 * np.sin(2 * math.pi * f * t), psi, 0.02 * np.sin(2 * math.pi * f * t), f, 1.0, 0.2)
     assert s.speed_m_s == pytest.approx(u, rel=1e-3)
     assert s.straightness == pytest.approx(1.0, abs=1e-3)
     assert s.tail_angle_amplitude_deg == pytest.approx(30, rel=1e-3)
     assert s.tail_peak_angular_speed_deg_s == pytest.approx(2 * math.pi * f * 30, rel=1e-3)
+    # Half a sine from -30 to +30 deg: 10 % -> 90 % of the swing takes (asin(0.8) * 2) / (2 pi f).
+    assert s.tail_swing_speed_deg_s == pytest.approx(0.8 * 60 / (2 * math.asin(0.8) / (2 * math.pi * f)), rel=0.02)
     assert s.tail_beat_amplitude_m == pytest.approx(0.04, rel=1e-3)
     assert s.strouhal == pytest.approx(f * 0.04 / u, rel=1e-3)
     assert s.crossings_per_period == pytest.approx(2, abs=0.3)
