@@ -55,12 +55,21 @@ class Resolution:
         flex elasticity implicitly).
       solver_iterations: Newton iterations per step.
       solver_tolerance: Newton tolerance.
+      constraint_timeconst_s: solref time constant of the stiff equalities [s]; 0 means 2 dt.
     """
 
     elements: int = 40
     timestep_s: float = 1e-3
     solver_iterations: int = 1000
     solver_tolerance: float = 1e-8
+    constraint_timeconst_s: float = 0.0
+
+    @property
+    def solref_timeconst_s(self) -> float:
+        """Time constant of the stiff equality constraints (rod edges, rivet, drives) [s]: the
+        set value, or 2 dt (MuJoCo's stiffest) when it is 0. A fixed value keeps the constraints
+        the same physics when dt is varied (timestep convergence studies)."""
+        return self.constraint_timeconst_s if self.constraint_timeconst_s > 0 else 2.0 * self.timestep_s
 
     def __post_init__(self) -> None:
         if self.elements < 12 or self.elements % 2:
@@ -71,6 +80,8 @@ class Resolution:
             raise ValueError(f"sim.solver_iterations must be >= 1, got {self.solver_iterations}")
         if not self.solver_tolerance > 0:
             raise ValueError(f"sim.solver_tolerance must be > 0, got {self.solver_tolerance}")
+        if self.constraint_timeconst_s < 0:
+            raise ValueError(f"sim.constraint_timeconst_s must be >= 0, got {self.constraint_timeconst_s}")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -250,7 +261,7 @@ def build_clip(geometry: RibbonGeometry, material: Material,
         spec.body(f"{name}_{core_n}").joints[1].name = joint  # slides x, y, z
         spec.add_equality(name=f"core_end_{name[4:]}", type=mujoco.mjtEq.mjEQ_JOINT,
                           objtype=mujoco.mjtObj.mjOBJ_JOINT, name1=joint, active=False,
-                          solref=[2 * resolution.timestep_s, 1.0], solimp=[*STIFF_SOLIMP, 0.5, 2.0])
+                          solref=[resolution.solref_timeconst_s, 1.0], solimp=[*STIFF_SOLIMP, 0.5, 2.0])
     _lump_masses(spec, geometry, material, polylines, options)
     tip_pos, tip_neg = polylines["arm_pos"][-1], polylines["arm_neg"][-1]
     if options.tip_joint == "rivet":
@@ -273,6 +284,7 @@ def _fmt(values) -> str:
 
 def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.Element:
     dt = resolution.timestep_s
+    tc = resolution.solref_timeconst_s
     root = ET.Element("mujoco", model="hcm_clip")
     ET.SubElement(root, "compiler", angle="radian")
     option = ET.SubElement(root, "option", timestep=_fmt([dt]), integrator="discrete", solver="Newton",
@@ -290,10 +302,10 @@ def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.E
     for name, _side in HALVES:
         n = len(polylines[name])
         pins = [0, 1] + ([n - 2, n - 1] if options.tip_joint == "rivet" else [])
-        _add_rod(core, name, polylines[name], geometry.width_m, geometry.thickness_m, material, beta, dt, pins)
+        _add_rod(core, name, polylines[name], geometry.width_m, geometry.thickness_m, material, beta, tc, pins)
     equality = ET.SubElement(root, "equality")
     ET.SubElement(equality, "joint", name="core_drive", joint1="core_rotation",
-                  solref=_fmt([2 * dt, 1]), solimp=_fmt(STIFF_SOLIMP))
+                  solref=_fmt([tc, 1]), solimp=_fmt(STIFF_SOLIMP))
     tip_pos, tip_neg = polylines["arm_pos"][-1], polylines["arm_neg"][-1]
     if options.tip_joint == "rivet":
         m_r = options.rivet_mass_kg / 2
@@ -317,16 +329,16 @@ def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.E
         ET.SubElement(rn, "inertial", pos="0 0 0", mass=_fmt([m_r]), diaginertia=_fmt(i_r))
         for axis in "xyz":
             ET.SubElement(equality, "joint", name=f"rivet_{axis}", joint1=f"rivet_{axis}",
-                          solref=_fmt([2 * dt, 1]), solimp=_fmt(STIFF_SOLIMP))
+                          solref=_fmt([tc, 1]), solimp=_fmt(STIFF_SOLIMP))
     else:
         n = len(polylines["arm_pos"])
         ET.SubElement(equality, "connect", name="rivet", body1=f"arm_pos_{n - 1}", body2=f"arm_neg_{n - 1}",
-                      anchor="0 0 0", solref=_fmt([2 * dt, 1]), solimp=_fmt(STIFF_SOLIMP))
+                      anchor="0 0 0", solref=_fmt([tc, 1]), solimp=_fmt(STIFF_SOLIMP))
     return root
 
 
 def _add_rod(parent: ET.Element, name: str, points: np.ndarray, width_m: float, thickness_m: float,
-             material: Material, damping_s: float, timestep_s: float, pins: list[int]) -> None:
+             material: Material, damping_s: float, solref_timeconst_s: float, pins: list[int]) -> None:
     """One open-chain discrete elastic rod with a box section (the ribbon's building block)."""
     n = len(points)
     rho_a = material.density_kg_m3 * width_m * thickness_m
@@ -335,7 +347,7 @@ def _add_rod(parent: ET.Element, name: str, points: np.ndarray, width_m: float, 
                        element=" ".join(f"{i} {i + 1}" for i in range(n - 1)),
                        mass=_fmt([rho_a * length]), rgba="0.9 0.45 0.55 1")
     # Inextensible edges: the stiffest soft constraint MuJoCo allows (see STIFF_SOLIMP).
-    ET.SubElement(fc, "edge", equality="true", solref=_fmt([2 * timestep_s, 1]), solimp=_fmt(STIFF_SOLIMP))
+    ET.SubElement(fc, "edge", equality="true", solref=_fmt([solref_timeconst_s, 1]), solimp=_fmt(STIFF_SOLIMP))
     # sectionsize is (thin, wide) half sizes: the wide side stays in the rod's x-z plane.
     ET.SubElement(fc, "elasticity", young=_fmt([material.young_pa]), poisson=_fmt([material.poisson]),
                   damping=_fmt([damping_s]), section="box", sectionsize=_fmt([thickness_m / 2, width_m / 2]))
@@ -358,7 +370,7 @@ def build_strip(length_m: float, width_m: float, thickness_m: float, material: M
                            solver="Newton", iterations=str(solver_iterations), gravity="0 0 0")
     ET.SubElement(option, "flag", contact="disable")
     world = ET.SubElement(root, "worldbody")
-    _add_rod(world, "strip", points, width_m, thickness_m, material, damping_s, timestep_s, [0, 1])
+    _add_rod(world, "strip", points, width_m, thickness_m, material, damping_s, 2 * timestep_s, [0, 1])
     spec = mujoco.MjSpec.from_string(ET.tostring(root, encoding="unicode"))
     rho_a = material.density_kg_m3 * width_m * thickness_m
     edge = length_m / elements

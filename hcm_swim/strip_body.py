@@ -79,7 +79,8 @@ def build_strip_body(strip: StripDesign, material: Material, resolution: Resolut
     world = ET.SubElement(root, "worldbody")
     ET.SubElement(world, "light", name="top", pos="0.05 -0.3 0.3", dir="0 1 -1")
     core = ET.SubElement(world, "body", name="core")
-    _add_rod(core, STRIP, points, strip.width_m, strip.thickness_m, material, beta, dt, [0, 1, n - 1, n])
+    _add_rod(core, STRIP, points, strip.width_m, strip.thickness_m, material, beta, resolution.solref_timeconst_s,
+             [0, 1, n - 1, n])
     rivet = ET.SubElement(world, "body", name="rivet_pos", pos=_fmt(points[-1]))
     for axis, vec in zip("xyz", ("1 0 0", "0 1 0", "0 0 1")):
         ET.SubElement(rivet, "joint", name=f"rivet_pos_{axis}", type="slide", axis=vec)
