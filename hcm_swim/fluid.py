@@ -163,6 +163,11 @@ def strip_added_mass_kg(water: Water, span_m: float, length_m) -> np.ndarray:
     return water.density_kg_m3 * np.pi * span_m**2 / 4.0 * np.asarray(length_m, dtype=float)
 
 
+def _angular_velocities(model: mujoco.MjModel, data: mujoco.MjData, bodies: np.ndarray) -> np.ndarray:
+    """World angular velocity of each body [rad/s] (mjData.cvel holds it in its first three)."""
+    return data.cvel[bodies, :3].copy()
+
+
 def _dof_chains(model: mujoco.MjModel, bodies: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For each body: the DOFs that move it (its own and its ancestors'), padded with the dummy
     index nv to a common length C, and for every pair (a, b) of them the index of entry
@@ -257,8 +262,13 @@ class FluidModel:
         self.lateral_body = lateral_body
         k = len(panels)
         self._jac = np.zeros((k, 3, model.nv))
-        self._prev_normals: np.ndarray | None = None
-        self._prev_time = None
+        # Ribbon panels' neighbours as panel indices (their velocities give the tangent's rate).
+        panel_of_vertex = {int(v): k for k, v in enumerate(panels.vertex) if v >= 0}
+        ribbon = panels.vertex >= 0
+        self._neighbour_panels = np.array([[panel_of_vertex.get(int(v), -1) for v in pair]
+                                           for pair in panels.neighbours[ribbon]], dtype=int).reshape(-1, 2)
+        if (self._neighbour_panels < 0).any():
+            raise ValueError("every ribbon panel's neighbour vertices must be panels too")
         self._chains, self._m_index, decoupled = _dof_chains(model, panels.body)
         # Joint of each chain DOF (index njnt for padding) and whether it is a hinge; None when a
         # chain holds a ball or free joint (then mj_jac computes the Jacobians).
@@ -321,11 +331,9 @@ class FluidModel:
             friction = zero
         momentum = zero
         if terms.added_mass:
-            if self._prev_normals is not None and data.time > self._prev_time:
-                n_dot = (normals - self._prev_normals) / (data.time - self._prev_time)
-                momentum = -p.added_mass_kg[:, None] * (
-                    np.einsum("ki,ki->k", n_dot, vel)[:, None] * normals + v_n[:, None] * n_dot)
-            self._prev_normals, self._prev_time = normals, data.time
+            n_dot = self.normal_rates(data, normals, vel)
+            momentum = -p.added_mass_kg[:, None] * (
+                np.einsum("ki,ki->k", n_dot, vel)[:, None] * normals + v_n[:, None] * n_dot)
             jn = np.einsum("ki,kic->kc", normals, jac_c)  # (K, C)
             outer = p.added_mass_kg[:, None, None] * jn[:, :, None] * jn[:, None, :]
             n = len(data.M)
@@ -375,6 +383,35 @@ class FluidModel:
         data.qfrc_applied[:] += self._jac_te.T @ force
         return force
 
-    def reset(self) -> None:
-        """Forget the last step's normals (call after restoring a state)."""
-        self._prev_normals, self._prev_time = None, None
+    def normal_rates(self, data: mujoco.MjData, normals: np.ndarray, velocities: np.ndarray) -> np.ndarray:
+        """dn/dt of every panel from this step's velocities [1/s] (no finite differences, which
+        amplify the solver's round-off by 1/dt).
+
+        Rigid panels: omega x n with omega the body's angular velocity. Ribbon panels:
+        n = u / |u| with u = l - (t . l) t (l the lateral body's y axis, t the unit tangent), so
+        du/dt = dl/dt - (dt/dt . l + t . dl/dt) t - (t . l) dt/dt and dn/dt = (du/dt - n (n . du/dt)) / |u|.
+        """
+        p = self.panels
+        rates = np.zeros_like(normals)
+        rigid = p.vertex < 0
+        if rigid.any():
+            omega = _angular_velocities(self.model, data, p.body[rigid])
+            rates[rigid] = np.cross(omega, normals[rigid])
+        ribbon = ~rigid
+        if ribbon.any():
+            x = data.flexvert_xpos
+            chord = x[p.neighbours[ribbon, 1]] - x[p.neighbours[ribbon, 0]]
+            length = np.linalg.norm(chord, axis=1, keepdims=True)
+            t = chord / length
+            dchord = velocities[self._neighbour_panels[:, 1]] - velocities[self._neighbour_panels[:, 0]]
+            t_dot = (dchord - t * np.einsum("ki,ki->k", t, dchord)[:, None]) / length
+            r = data.xmat[self.lateral_body].reshape(3, 3)
+            lateral = r[:, 1]
+            omega_l = _angular_velocities(self.model, data, np.array([self.lateral_body]))[0]
+            l_dot = np.cross(omega_l, lateral)
+            tl = t @ lateral
+            u = lateral[None, :] - tl[:, None] * t
+            u_dot = (l_dot[None, :] - (t_dot @ lateral + t @ l_dot)[:, None] * t - tl[:, None] * t_dot)
+            n = normals[ribbon]
+            rates[ribbon] = (u_dot - n * np.einsum("ki,ki->k", n, u_dot)[:, None]) / np.linalg.norm(u, axis=1, keepdims=True)
+        return rates

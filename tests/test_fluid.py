@@ -199,3 +199,38 @@ def test_trailing_edge_force_is_lighthills_boundary_term():
     off = fluid.FluidModel(model, empty, WATER, fluid.FluidTerms(trailing_edge=False), trailing_edge=edge,
                            allow_decoupled_dofs=True)
     np.testing.assert_allclose(off.apply(data).trailing_edge, 0.0)
+
+
+def test_normal_rates_are_the_time_derivative_of_the_normals():
+    # dn/dt is computed from velocities (ribbon: the tangent's and the head's rates; rigid panels:
+    # omega x n); it must match a central finite difference of the normals along the motion.
+    from hcm_swim.swim import prepare
+    from hcm_swim.trial_scenario import load_trial_scenario
+    s = load_trial_scenario("fig3_pneumatic_hcm")
+    fish, data = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    model = fish.model
+    fm = fluid.FluidModel(model, fish.panels, s.water, s.terms, lateral_body=fish.head_id)
+    data.qvel[:] = np.random.default_rng(3).normal(0.0, 0.2, model.nv)
+    mujoco.mj_forward(model, data)
+    points, normals = fm.points_and_normals(data)
+    velocities = np.einsum("kic,kc->ki", fm._chain_jacobians(data, points),
+                           np.r_[data.qvel, 0.0][fm._chains])
+    rates = fm.normal_rates(data, normals, velocities)
+    h = 1e-6
+    shifted = []
+    for sign in (1, -1):
+        d = mujoco.MjData(model)
+        d.qpos[:] = data.qpos
+        mujoco.mj_setState(model, d, _plastic(model, data), mujoco.mjtState.mjSTATE_PLASTIC)
+        mujoco.mj_integratePos(model, d.qpos, data.qvel, sign * h)
+        mujoco.mj_kinematics(model, d)
+        mujoco.mj_flex(model, d)
+        shifted.append(fm.points_and_normals(d)[1])
+    finite = (shifted[0] - shifted[1]) / (2 * h)
+    np.testing.assert_allclose(rates, finite, atol=1e-5 * np.max(np.abs(finite)) + 1e-9)
+
+
+def _plastic(model, data):
+    buf = np.empty(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_PLASTIC))
+    mujoco.mj_getState(model, data, buf, mujoco.mjtState.mjSTATE_PLASTIC)
+    return buf

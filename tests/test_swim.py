@@ -96,6 +96,11 @@ def test_servo_fish_snaps_once_per_half_period_after_start_up():
     half_periods = np.floor(crossings[crossings > 1.0 / f] * 2 * f).astype(int)
     assert list(half_periods) == list(range(2, 9))  # 1.4 s = 8.4 half periods
     assert 25 < np.max(np.abs(psi[t > 1.0 / f])) < 60
+    # Symmetric snaps give a straight path: the period-averaged track wanders off a straight line
+    # by less than 1 %. The heading turns by ~3 deg in this run, all of it in the one-sided first
+    # stroke (measured 2.2 deg/s over 1.33 s; the 4 s trial's steady window turns < 0.01 deg/s).
+    assert abs(r.summary.turn_rate_deg_s) < 5.0
+    assert r.summary.straightness > 0.99
 
 
 def test_tail_swings_opposite_to_the_core_centre_push():
