@@ -11,7 +11,6 @@ angular speed and the change from the shipped scenario. Run from the repository 
 from __future__ import annotations
 
 import argparse
-import json
 import pathlib
 
 import hcm_swim

@@ -28,7 +28,7 @@ import mujoco
 import numpy as np
 
 from hcm_swim import fluid
-from hcm_swim.clip_model import HALVES, ClipModel, ClipOptions, Resolution, build_clip, _fmt
+from hcm_swim.clip_model import ClipModel, ClipOptions, Resolution, _fmt, build_clip
 from hcm_swim.geometry import RectangularSection, RibbonGeometry
 from hcm_swim.materials import Material
 from hcm_swim.strip_body import StripBody, StripDesign, build_strip_body
@@ -106,6 +106,12 @@ class FinDesign:
     @property
     def mass_kg(self) -> float:
         return self.area_m2 * self.thickness_m * self.material.density_kg_m3
+
+    @property
+    def added_mass_factor(self) -> float:
+        """3D added-mass factor K of a plate of the fin's aspect ratio (fluid.plate_added_mass_factor)."""
+        mean_span = self.area_m2 / self.chord_m
+        return fluid.plate_added_mass_factor(max(mean_span, self.chord_m) / min(mean_span, self.chord_m))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -298,6 +304,16 @@ def build_fish(design: FishDesign, resolution: Resolution = Resolution(), tether
         ET.SubElement(head, "geom", name="head", type="ellipsoid", pos=_fmt([-h.length_m / 2, 0, 0]),
                       size=_fmt([h.length_m / 2, h.width_m / 2, h.height_m / 2]), mass="0",
                       contype="0", conaffinity="0", rgba="0.85 0.85 0.8 1")
+        # The clip's core is fixed in the head: the clip builder's core hinge, its drive and the
+        # core body's conditioning mass (50 g, for the held core of the mechanism experiment) go.
+        for joint in core.findall("joint"):
+            core.remove(joint)
+        for inertial in core.findall("inertial"):
+            core.remove(inertial)
+        equality = root.find("equality")
+        if equality is not None:
+            for eq in equality.findall("joint[@name='core_drive']"):
+                equality.remove(eq)
         world.remove(core)
         world.remove(rivet)
         head.append(core)
@@ -323,7 +339,6 @@ def build_fish(design: FishDesign, resolution: Resolution = Resolution(), tether
                           size=_fmt([dx / 2, f.thickness_m / 2, float(f.span_at(xm)) / 2]),
                           density=_fmt([f.material.density_kg_m3]), contype="0", conaffinity="0",
                           rgba="0.5 0.55 0.6 1")
-        # The core is held by the head; the core_rotation hinge stays (held by core_drive).
 
     def actuate(spec: mujoco.MjSpec) -> None:
         tendon = spec.add_tendon(name="core_push")
@@ -357,8 +372,7 @@ def build_fish(design: FishDesign, resolution: Resolution = Resolution(), tether
                           customize_spec=actuate, prestressed=design.prestressed)
     panels = _panels(clip, design, water, coeffs, fin_strips, head_strips)
     f = design.fin
-    mean_span = f.area_m2 / f.chord_m
-    factor = fluid.plate_added_mass_factor(max(mean_span, f.chord_m) / min(mean_span, f.chord_m))
+    factor = f.added_mass_factor
     edge = fluid.TrailingEdge(
         clip.model.body("fin").id, np.array([f.chord_m - f.hinge_offset_m, 0.0, 0.0]), np.array([1.0, 0.0, 0.0]),
         np.array([0.0, 1.0, 0.0]), factor * float(fluid.strip_added_mass_kg(water, f.tip_span_m, 1.0)))
@@ -377,8 +391,7 @@ def _panels(clip: ClipModel, design: FishDesign, water: fluid.Water, coeffs: Flu
     xs = np.linspace(0.0, f.chord_m, fin_strips + 1)
     xm, dx = 0.5 * (xs[1:] + xs[:-1]), np.diff(xs)
     span = f.span_at(xm)
-    mean_span = f.area_m2 / f.chord_m
-    factor = fluid.plate_added_mass_factor(max(mean_span, f.chord_m) / min(mean_span, f.chord_m))
+    factor = f.added_mass_factor
     outer = xm >= f.hinge_offset_m  # strips on the bending part (the body "fin"), the rest on "fin_root"
     for body, sel, shift in (("fin_root", ~outer, 0.0), ("fin", outer, f.hinge_offset_m)):
         if not sel.any():

@@ -195,8 +195,14 @@ def _transfer_state(src_m: mujoco.MjModel, src_d: mujoco.MjData, dst_m: mujoco.M
     dst = {key(dst_m, j): j for j in range(dst_m.njnt)}
     sizes = {mujoco.mjtJoint.mjJNT_FREE: 7, mujoco.mjtJoint.mjJNT_BALL: 4}
     for j in range(src_m.njnt):
-        k = dst[key(src_m, j)]
         n = sizes.get(src_m.jnt_type[j], 1)
+        if key(src_m, j) not in dst:
+            # The clip's core hinge: held at zero by its drive in the clip, absent in the fish.
+            value = src_d.qpos[src_m.jnt_qposadr[j]:src_m.jnt_qposadr[j] + n]
+            if np.max(np.abs(value - src_m.qpos0[src_m.jnt_qposadr[j]:src_m.jnt_qposadr[j] + n])) > 1e-6:
+                raise RuntimeError(f"joint {src_m.joint(j).name!r} of the clip has no place in the fish")
+            continue
+        k = dst[key(src_m, j)]
         dst_d.qpos[dst_m.jnt_qposadr[k]:dst_m.jnt_qposadr[k] + n] = src_d.qpos[src_m.jnt_qposadr[j]:src_m.jnt_qposadr[j] + n]
     plastic = mujoco.mjtState.mjSTATE_PLASTIC
     buf = np.empty(mujoco.mj_stateSize(src_m, plastic))

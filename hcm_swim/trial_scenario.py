@@ -36,7 +36,7 @@ from hcm_swim.assembly import AssemblySettings
 from hcm_swim.clip_model import ClipOptions, Resolution
 from hcm_swim.fish_model import (FinDesign, FishDesign, FluidCoefficients, HeadDesign, PneumaticActuator,
                                  ServoActuator)
-from hcm_swim.materials import Material, material_by_name
+from hcm_swim.materials import material_by_name
 from hcm_swim.scenario import (_CLIP_KEYS, _MATERIAL_KEYS, SCENARIO_DIR, ScenarioError, apply_override,
                                check_tables, clip_from_tables, read_toml)
 from hcm_swim.strip_body import StripDesign
@@ -236,5 +236,3 @@ def is_trial_file(path: pathlib.Path) -> bool:
     """A trial scenario has a [trial] table."""
     return "trial" in read_toml(path)
 
-
-__all__ = ["TrialScenario", "load_trial_scenario", "design_from_tables", "fish_names", "Material"]

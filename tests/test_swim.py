@@ -53,6 +53,10 @@ def test_each_fish_compiles_and_steps_without_fatal_warnings(name):
     np.testing.assert_allclose(a.qpos, b.qpos, rtol=0, atol=1e-9)
     d = s.design  # the design's mass is the paper's: head + ribbon + fin
     assert d.head.mass_kg + d.ribbon_mass_kg + d.fin.mass_kg == pytest.approx(d.mass_kg)
+    # ... and so is the compiled model's (a 50 g conditioning mass of the clip's core once rode
+    # along in the head); 0.5 %: the fin's box geoms and the 0.1 g rivet.
+    fish, _ = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    assert sum(fish.model.body_mass) == pytest.approx(d.mass_kg, rel=5e-3)
 
 
 def test_the_three_fish_ship():
