@@ -12,6 +12,15 @@ Public API (see README.md):
   FluidModel, Water, FluidTerms, FluidCoefficients  -- the quasi-steady water model
 """
 
+import ctypes.util
+import os
+
+# Headless rendering: MuJoCo picks its OpenGL backend when it is imported. Default to EGL (a GPU,
+# or Mesa's software rasteriser) where libEGL exists and the user has not chosen; without it MuJoCo
+# imports as usual and rendering reports what to install (hcm_swim/render.py).
+if "MUJOCO_GL" not in os.environ and ctypes.util.find_library("EGL"):
+    os.environ["MUJOCO_GL"] = "egl"
+
 from hcm_swim.api import run_mechanism_scenario, run_trial_scenario, scenario_theory
 from hcm_swim.fish_model import FishDesign, FluidCoefficients, build_fish
 from hcm_swim.fluid import FluidModel, FluidTerms, Water

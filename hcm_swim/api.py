@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pathlib
-from typing import Callable
+from typing import Callable, Sequence
 
 from hcm_swim.mechanism import MechanismResult, run_mechanism
 from hcm_swim.scenario import MechanismScenario, load_scenario
@@ -18,18 +18,25 @@ def scenario_theory(scenario: MechanismScenario) -> TheoryResult:
 
 
 def run_mechanism_scenario(scenario: MechanismScenario | str | pathlib.Path,
-                           overrides: list[str] | tuple[str, ...] = (), use_cache: bool = True) -> MechanismResult:
-    """Assembles, settles and snaps the clip of a scenario (a loaded one, a path or a shipped name)."""
+                           overrides: list[str] | tuple[str, ...] = (), use_cache: bool = True,
+                           on_step: Callable | None = None) -> MechanismResult:
+    """Assembles, settles and snaps the clip of a scenario (a loaded one, a path or a shipped name);
+    ``on_step(model, data)`` sees every step of the snap experiment (e.g. a video)."""
     if not isinstance(scenario, MechanismScenario):
         scenario = load_scenario(scenario, overrides)
     return run_mechanism(scenario.geometry, scenario.material, scenario.resolution, scenario.options,
-                         scenario.assembly, scenario.snap, use_cache=use_cache)
+                         scenario.assembly, scenario.snap, use_cache=use_cache, on_step=on_step)
 
 
 def run_trial_scenario(scenario: TrialScenario | str | pathlib.Path, overrides: list[str] | tuple[str, ...] = (),
-                       use_cache: bool = True, progress: Callable[[float], None] | None = None) -> TrialResult:
-    """Runs the speed trial of a scenario (a loaded one, a path or a shipped name such as fig4_servo)."""
+                       use_cache: bool = True, progress: Callable[[float], None] | None = None,
+                       observers: Sequence = ()) -> TrialResult:
+    """Runs the speed trial of a scenario (a loaded one, a path or a shipped name such as fig4_servo).
+
+    ``observers``: e.g. ``render.VideoObserver("run.mp4")``, ``rerun_log.RerunLogger("run.rrd")``.
+    """
     if not isinstance(scenario, TrialScenario):
         scenario = load_trial_scenario(scenario, overrides)
     return run_trial(scenario.design, scenario.drive, scenario.settings, scenario.resolution, scenario.assembly,
-                     scenario.water, scenario.coefficients, scenario.terms, use_cache=use_cache, progress=progress)
+                     scenario.water, scenario.coefficients, scenario.terms, use_cache=use_cache, progress=progress,
+                     observers=observers)

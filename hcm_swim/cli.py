@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import logging
 import math
@@ -64,10 +65,14 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
         if name == "mechanism":
             p.add_argument("--no-cache", action="store_true", help="re-assemble instead of using the cache")
+            p.add_argument("--video", metavar="FILE.mp4", help="render the push, snap and release headless")
+            p.add_argument("--slow-motion", type=float, default=1.0, metavar="K", help="video at 1/K of real speed")
+            p.add_argument("--video-size", default="480x320", metavar="WxH", help="video frame size")
         else:
             p.add_argument("--map", action="store_true",
                            help="also print the design maps of psi_l and U_barr L1/EI over theta and "
                                 "gamma_s (paper Fig. 2C/F) for the scenario's material")
+            p.add_argument("--plot", metavar="DIR", help="with --map: write the maps as PNG files into DIR")
         p.set_defaults(func=func)
     p = sub.add_parser("trial", help="a speed trial of a fish scenario (paper Fig. 3 / Fig. 4)",
                        description="Runs a speed trial: the fish starts at rest from its assembled state, "
@@ -79,6 +84,12 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--out", metavar="DIR", help="write result.json and timeseries.npz into DIR")
     p.add_argument("--no-cache", action="store_true", help="re-assemble the clip instead of using the cache")
+    p.add_argument("--video", metavar="FILE.mp4", help="render the run headless into an mp4 (camera follows the fish)")
+    p.add_argument("--slow-motion", type=float, default=1.0, metavar="K",
+                   help="video at 1/K of real speed (e.g. 4 to watch the snaps)")
+    p.add_argument("--video-size", default="480x320", metavar="WxH", help="video frame size (default 480x320)")
+    p.add_argument("--rerun", metavar="FILE.rrd", help="log the run for the rerun viewer (hcm-swim inspect reads it)")
+    p.add_argument("--plot", metavar="DIR", help="write speed and tail-angle plots (PNG) into DIR")
     p.set_defaults(func=_trial)
     p = sub.add_parser("reproduce", help="the paper's three speed trials against Fig. 3 and Fig. 4",
                        description="Runs fig3_pneumatic_hcm, fig3_pneumatic_reference and fig4_servo and "
@@ -87,29 +98,61 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="DIR", help="write reproduce.json and each trial's files into DIR")
     p.add_argument("--duration", type=float, default=None, metavar="S",
                    help="simulated time of every trial [s] (default: each scenario's)")
+    p.add_argument("--plot", metavar="DIR", help="write the comparison plots (cf. Fig. 3C and Fig. 6) into DIR")
     p.set_defaults(func=_reproduce)
+    p = sub.add_parser("inspect", help="what a rerun log (.rrd) holds",
+                       description="Reads a log written with --rerun and prints its entities, time range "
+                                   "and a summary of each series.")
+    p.add_argument("rrd", help="the .rrd file")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    p.set_defaults(func=_inspect)
     return parser
 
 
 def _progress(label: str, total_s: float, quiet: bool):
-    """A one-line progress report on a terminal; nothing when piped or with --json."""
+    """A progress bar (tqdm) on a terminal; nothing when piped or with --json."""
     if quiet or not sys.stderr.isatty():
         return None
+    from tqdm import tqdm
+
+    bar = tqdm(total=round(total_s, 3), desc=label, unit="sim s", file=sys.stderr, leave=False,
+               bar_format="{desc}: {bar} {n:.2f}/{total:.2f} sim s [{elapsed}<{remaining}]")
 
     def report(sim_time_s: float) -> None:
-        print(f"\r{label}: {sim_time_s:6.2f} / {total_s:.2f} s simulated", end="", file=sys.stderr, flush=True)
+        bar.update(round(sim_time_s, 3) - bar.n)
         if sim_time_s >= total_s - 1e-9:
-            print(file=sys.stderr)
+            bar.close()
     return report
+
+
+def _video_settings(args):
+    from hcm_swim.render import VideoSettings
+    try:
+        width, height = (int(v) for v in args.video_size.lower().split("x"))
+        return VideoSettings(width=width, height=height, slow_motion=args.slow_motion)
+    except ValueError as err:
+        raise ScenarioError(f"--video-size {args.video_size!r} / --slow-motion {args.slow_motion}: {err} "
+                            "(expected e.g. --video-size 640x480 --slow-motion 4)") from None
 
 
 def _trial(args) -> int:
     scenario = load_trial_scenario(args.scenario, args.overrides, duration_s=args.duration)
-    result = run_trial_scenario(scenario, use_cache=not args.no_cache,
+    observers = []
+    if args.video:
+        from hcm_swim.render import VideoObserver
+        observers.append(VideoObserver(args.video, _video_settings(args)))
+    if args.rerun:
+        from hcm_swim.rerun_log import RerunLogger
+        observers.append(RerunLogger(args.rerun))
+    result = run_trial_scenario(scenario, use_cache=not args.no_cache, observers=observers,
                                 progress=_progress(scenario.name, scenario.settings.duration_s, args.json))
     record = trial_record(scenario, result)
     if args.out:
         write_trial(pathlib.Path(args.out), record, result)
+    if args.plot:
+        from hcm_swim.plots import plot_trial
+        paper = scenario.paper.get("speed_cm_s")
+        plot_trial(scenario.name, result, pathlib.Path(args.plot), paper / 100 if paper else None)
     if args.json:
         print(json.dumps(record, indent=2))
         return 0
@@ -118,10 +161,11 @@ def _trial(args) -> int:
 
 
 def _reproduce(args) -> int:
-    records = []
+    records, results = [], {}
     for name in REPRODUCE_SCENARIOS:
         scenario = load_trial_scenario(name, duration_s=args.duration)
         result = run_trial_scenario(scenario, progress=_progress(name, scenario.settings.duration_s, args.json))
+        results[name] = result
         record = trial_record(scenario, result)
         records.append(record)
         if args.out:
@@ -129,6 +173,11 @@ def _reproduce(args) -> int:
     table = reproduce_table(records)
     if args.out:
         write_json(pathlib.Path(args.out) / "reproduce.json", table)
+    if args.plot:
+        from hcm_swim.plots import plot_speeds_vs_paper, plot_tail_comparison
+        folder = pathlib.Path(args.plot)
+        plot_tail_comparison(results["fig3_pneumatic_hcm"], results["fig3_pneumatic_reference"], folder)
+        plot_speeds_vs_paper(records, folder)
     if args.json:
         print(json.dumps(table, indent=2))
         return 0
@@ -140,9 +189,36 @@ MAP_THETA_DEG = np.arange(-30.0, 31.0, 5.0)
 MAP_GAMMA_S = np.array([1.5, 2.0, 3.0, 4.0, 6.0, 8.0])
 
 
+def _inspect(args) -> int:
+    from hcm_swim.rerun_log import inspect_rrd
+    try:
+        contents = inspect_rrd(args.rrd)
+    except (FileNotFoundError, OSError, ValueError) as err:
+        raise ScenarioError(f"cannot read {args.rrd}: {err}") from None
+    if args.json:
+        print(json.dumps({k: {kk: vv for kk, vv in v.items() if kk != "values"} for k, v in contents.items()},
+                         indent=2))
+        return 0
+    print(f"{args.rrd}: {len(contents)} entities")
+    for name, e in contents.items():
+        span = e["time_range_s"]
+        line = f"  {name:34s} {e['rows']:6d} rows  {','.join(e['archetypes']):14s}"
+        if span:
+            line += f"  t = {span[0]:.3f} .. {span[1]:.3f} s"
+        if "mean" in e:
+            line += f"  min {e['min']:.4g}  max {e['max']:.4g}  mean {e['mean']:.4g}"
+        print(line)
+    return 0
+
+
 def _theory(scenario: MechanismScenario, args) -> int:
     result = scenario_theory(scenario).as_dict()
     grid = design_map(MAP_THETA_DEG, MAP_GAMMA_S, scenario.material) if args.map else None
+    if args.plot and grid is None:
+        raise ScenarioError("--plot needs --map (the design maps are what it plots)")
+    if args.plot:
+        from hcm_swim.plots import plot_design_maps
+        plot_design_maps(grid, pathlib.Path(args.plot))
     if args.json:
         out = {"scenario": scenario.name, **result}
         if grid is not None:
@@ -165,7 +241,20 @@ def _theory(scenario: MechanismScenario, args) -> int:
 
 
 def _mechanism(scenario: MechanismScenario, args) -> int:
-    result = run_mechanism_scenario(scenario, use_cache=not args.no_cache)
+    recorder = None
+    if args.video:
+        from hcm_swim.render import VideoRecorder
+        settings = dataclasses.replace(_video_settings(args), distance_m=0.3)
+
+        def film(model, data) -> None:
+            nonlocal recorder
+            if recorder is None:
+                recorder = VideoRecorder(model, model.body("core").id, settings)
+            recorder.maybe_capture(data)
+    result = run_mechanism_scenario(scenario, use_cache=not args.no_cache, on_step=film if args.video else None)
+    if recorder is not None:
+        recorder.write(args.video)
+        recorder.close()
     summary = result.summary()
     paper = PAPER.get(scenario.name, {})
     if args.json:

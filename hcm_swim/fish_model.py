@@ -319,6 +319,17 @@ def build_fish(design: FishDesign, resolution: Resolution = Resolution(), tether
         head.append(core)
         head.append(rivet)
         world.insert(1, head)  # after the light
+        # Pictures only (no contact, no mass): light that follows the fish nowhere in particular,
+        # the tank's floor and the water surface.
+        for light in world.findall("light"):
+            light.set("directional", "true")
+            light.set("dir", "0.3 0.5 -1")
+        visual = ET.SubElement(root, "visual")
+        ET.SubElement(visual, "headlight", ambient="0.45 0.45 0.45", diffuse="0.55 0.55 0.55")
+        ET.SubElement(world, "geom", name="tank_floor", type="plane", size="3 3 0.01", pos="0 0 -0.12",
+                      rgba="0.75 0.8 0.85 1", contype="0", conaffinity="0")
+        ET.SubElement(world, "geom", name="water_surface", type="box", size="3 3 0.0005", pos="0 0 0.07",
+                      rgba="0.4 0.65 0.9 0.12", contype="0", conaffinity="0")
         fin_root = ET.SubElement(rivet, "body", name="fin_root")
         f = design.fin
         fin = ET.SubElement(fin_root, "body", name="fin", pos=_fmt([f.hinge_offset_m, 0, 0]))
@@ -330,7 +341,7 @@ def build_fish(design: FishDesign, resolution: Resolution = Resolution(), tether
                       pos=_fmt([f.hinge_offset_m / 2, 0, 0]),
                       size=_fmt([f.hinge_offset_m / 2, f.thickness_m / 2, f.root_span_m / 2]),
                       density=_fmt([f.material.density_kg_m3]), contype="0", conaffinity="0",
-                      rgba="0.5 0.55 0.6 1")
+                      rgba="0.35 0.5 0.75 1")
         for i in range(fin_strips):
             dx, xm = xs[i + 1] - xs[i], 0.5 * (xs[i] + xs[i + 1])
             if xm < f.hinge_offset_m:
@@ -338,7 +349,7 @@ def build_fish(design: FishDesign, resolution: Resolution = Resolution(), tether
             ET.SubElement(fin, "geom", name=f"fin_{i}", type="box", pos=_fmt([xm - f.hinge_offset_m, 0, 0]),
                           size=_fmt([dx / 2, f.thickness_m / 2, float(f.span_at(xm)) / 2]),
                           density=_fmt([f.material.density_kg_m3]), contype="0", conaffinity="0",
-                          rgba="0.5 0.55 0.6 1")
+                          rgba="0.35 0.5 0.75 1")
 
     def actuate(spec: mujoco.MjSpec) -> None:
         tendon = spec.add_tendon(name="core_push")

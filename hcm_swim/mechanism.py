@@ -17,6 +17,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
+from typing import Callable
 
 import mujoco
 import numpy as np
@@ -100,8 +101,13 @@ class MechanismResult:
 
 def run_mechanism(geometry: RibbonGeometry, material: Material, resolution: Resolution = Resolution(),
                   options: ClipOptions = ClipOptions(), assembly: AssemblySettings = AssemblySettings(),
-                  snap: SnapSettings = SnapSettings(), use_cache: bool = True) -> MechanismResult:
-    """Assembles (or loads) the clip, snaps it by pushing the core end, and measures it."""
+                  snap: SnapSettings = SnapSettings(), use_cache: bool = True,
+                  on_step: Callable[[mujoco.MjModel, mujoco.MjData], None] | None = None) -> MechanismResult:
+    """Assembles (or loads) the clip, snaps it by pushing the core end, and measures it.
+
+    ``on_step(model, data)`` is called after every step of the push and the release (a video);
+    it must only read the state.
+    """
     t_wall = time.perf_counter()
     th = theory(geometry, material)
     if not geometry.is_closable:
@@ -109,7 +115,7 @@ def run_mechanism(geometry: RibbonGeometry, material: Material, resolution: Reso
                                time.perf_counter() - t_wall, geometry.core_half_length_m)
     clip = build_clip(geometry, material, resolution, options)
     pos, neg = assemble(clip, assembly, use_cache=use_cache)
-    record = _snap(clip, pos, snap)
+    record = _snap(clip, pos, snap, on_step or (lambda model, data: None))
     measure = metrics.measure_snap(record["t"], record["psi"])
     bistable = bool(abs(_psi(pos)) > 1.0 and np.sign(_psi(pos)) == -np.sign(_psi(neg))
                     and measure.snapped and np.sign(record["psi_released"]) == -np.sign(_psi(pos)))
@@ -128,7 +134,8 @@ def _psi(state: AssembledState) -> float:
     return float(np.mean(list(state.psi_l_deg.values())))
 
 
-def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dict[str, np.ndarray]:
+def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings,
+          on_step: Callable[[mujoco.MjModel, mujoco.MjData], None]) -> dict[str, np.ndarray]:
     m = clip.model
     data = mujoco.MjData(m)
     start.restore(clip, data)
@@ -153,6 +160,7 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dic
             break
         clip.set_core_end_targets(tuple(y + push for y in y_start))
         meter.step("snap")
+        on_step(m, data)
         psi = clip.mean_tip_angle_deg(data)
         times.append(data.time)
         psis.append(psi)
@@ -170,9 +178,11 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings) -> dic
         s = (i + 1) / release_steps
         clip.set_core_end_targets(tuple(y + push_end * (1.0 - s * s * (3.0 - 2.0 * s)) for y in y_start))
         meter.step("release")
+        on_step(m, data)
     clip.set_core_ends_held(data, False)
     for _ in range(release_steps):
         meter.step("release")
+        on_step(m, data)
     released = clip.mean_tip_angle_deg(data)
     return {"t": np.asarray(times), "psi": np.asarray(psis), "push": np.asarray(pushes),
             "energy": energy, "psi_released": released}

@@ -11,7 +11,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
-from typing import Callable
+from typing import Callable, Sequence
 
 import mujoco
 import numpy as np
@@ -121,15 +121,28 @@ def run_trial(design: FishDesign, drive: Drive, settings: TrialSettings = TrialS
               resolution: Resolution = Resolution(), assembly: AssemblySettings = AssemblySettings(),
               water: fluid.Water = fluid.Water(), coefficients: FluidCoefficients = FluidCoefficients(),
               terms: fluid.FluidTerms = fluid.FluidTerms(), use_cache: bool = True,
-              progress: Callable[[float], None] | None = None) -> TrialResult:
-    """Runs one speed trial; ``progress`` is called with the simulated time now and then."""
-    with stepping.quiet_mujoco_warnings():
-        return _run_trial(design, drive, settings, resolution, assembly, water, coefficients, terms, use_cache,
-                          progress)
+              progress: Callable[[float], None] | None = None, observers: Sequence = ()) -> TrialResult:
+    """Runs one speed trial; ``progress`` is called with the simulated time now and then.
+
+    ``observers`` (a video, a rerun log) see the run without changing it: each has
+    ``on_start(fish, data)``, ``on_step(fish, data, fluid_forces)`` after every recorded step,
+    ``finish(result)`` at the end and ``abort()`` if the run fails.
+    """
+    try:
+        with stepping.quiet_mujoco_warnings():
+            result = _run_trial(design, drive, settings, resolution, assembly, water, coefficients, terms,
+                                use_cache, progress, observers)
+    except BaseException:
+        for observer in observers:
+            observer.abort()
+        raise
+    for observer in observers:
+        observer.finish(result)
+    return result
 
 
 def _run_trial(design, drive, settings, resolution, assembly, water, coefficients, terms, use_cache,
-               progress) -> TrialResult:
+               progress, observers) -> TrialResult:
     t_wall = time.perf_counter()
     fish, data = prepare(design, resolution, assembly, settings.tethered, water, coefficients, use_cache,
                          settings.mirror)
@@ -157,6 +170,8 @@ def _run_trial(design, drive, settings, resolution, assembly, water, coefficient
         rec["te"][j], rec["sig"][j] = fish.trailing_edge_lateral_m(data), drv.signal
 
     record(0)
+    for observer in observers:
+        observer.on_start(fish, data)
     j = 1
     for i in range(steps):
         t0 = data.time
@@ -167,6 +182,8 @@ def _run_trial(design, drive, settings, resolution, assembly, water, coefficient
         if (i + 1) % settings.record_every == 0 and j < n_rec:
             record(j)
             j += 1
+            for observer in observers:
+                observer.on_step(fish, data, fluid_model.last)
         if progress is not None and ((i + 1) % 200 == 0 or i + 1 == steps):
             progress(data.time)
     for k in rec:

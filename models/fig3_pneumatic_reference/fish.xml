@@ -7,8 +7,14 @@
 
   <size nkey="1"/>
 
+  <visual>
+    <headlight ambient="0.45 0.45 0.45" diffuse="0.55 0.55 0.55"/>
+  </visual>
+
   <worldbody>
-    <light name="top" pos="0.05 -0.3 0.3" dir="0 0.707107 -0.707107"/>
+    <geom name="tank_floor" size="3 3 0.01" pos="0 0 -0.12" type="plane" contype="0" conaffinity="0" rgba="0.75 0.8 0.85 1"/>
+    <geom name="water_surface" size="3 3 0.0005" pos="0 0 0.07" type="box" contype="0" conaffinity="0" rgba="0.4 0.65 0.9 0.12"/>
+    <light name="top" pos="0.05 -0.3 0.3" dir="0.259161 0.431934 -0.863868" type="directional"/>
     <body name="head">
       <inertial pos="-0.03 0 0" mass="0.0407017" diaginertia="8.75901e-06 1.28292e-05 1.05825e-05"/>
       <joint name="head_x" type="slide" axis="1 0 0"/>
@@ -128,16 +134,16 @@
         <joint name="rivet_pos_ry" axis="0 1 0"/>
         <joint name="rivet_pos_rx" axis="1 0 0"/>
         <body name="fin_root">
-          <geom name="fin_root" size="0.00375 9.55e-05 0.0075" pos="0.00375 0 0" type="box" contype="0" conaffinity="0" rgba="0.5 0.55 0.6 1" density="1200"/>
+          <geom name="fin_root" size="0.00375 9.55e-05 0.0075" pos="0.00375 0 0" type="box" contype="0" conaffinity="0" rgba="0.35 0.5 0.75 1" density="1200"/>
           <body name="fin" pos="0.0075 0 0">
             <joint name="fin_bend" stiffness="0.00151602"/>
-            <geom name="fin_1" size="0.003125 9.55e-05 0.0109688" pos="0.001875 0 0" type="box" contype="0" conaffinity="0" rgba="0.5 0.55 0.6 1" density="1200"/>
-            <geom name="fin_2" size="0.003125 9.55e-05 0.0132813" pos="0.008125 0 0" type="box" contype="0" conaffinity="0" rgba="0.5 0.55 0.6 1" density="1200"/>
-            <geom name="fin_3" size="0.003125 9.55e-05 0.0155938" pos="0.014375 0 0" type="box" contype="0" conaffinity="0" rgba="0.5 0.55 0.6 1" density="1200"/>
-            <geom name="fin_4" size="0.003125 9.55e-05 0.0179062" pos="0.020625 0 0" type="box" contype="0" conaffinity="0" rgba="0.5 0.55 0.6 1" density="1200"/>
-            <geom name="fin_5" size="0.003125 9.55e-05 0.0202188" pos="0.026875 0 0" type="box" contype="0" conaffinity="0" rgba="0.5 0.55 0.6 1" density="1200"/>
-            <geom name="fin_6" size="0.003125 9.55e-05 0.0225313" pos="0.033125 0 0" type="box" contype="0" conaffinity="0" rgba="0.5 0.55 0.6 1" density="1200"/>
-            <geom name="fin_7" size="0.003125 9.55e-05 0.0248438" pos="0.039375 0 0" type="box" contype="0" conaffinity="0" rgba="0.5 0.55 0.6 1" density="1200"/>
+            <geom name="fin_1" size="0.003125 9.55e-05 0.0109688" pos="0.001875 0 0" type="box" contype="0" conaffinity="0" rgba="0.35 0.5 0.75 1" density="1200"/>
+            <geom name="fin_2" size="0.003125 9.55e-05 0.0132813" pos="0.008125 0 0" type="box" contype="0" conaffinity="0" rgba="0.35 0.5 0.75 1" density="1200"/>
+            <geom name="fin_3" size="0.003125 9.55e-05 0.0155938" pos="0.014375 0 0" type="box" contype="0" conaffinity="0" rgba="0.35 0.5 0.75 1" density="1200"/>
+            <geom name="fin_4" size="0.003125 9.55e-05 0.0179062" pos="0.020625 0 0" type="box" contype="0" conaffinity="0" rgba="0.35 0.5 0.75 1" density="1200"/>
+            <geom name="fin_5" size="0.003125 9.55e-05 0.0202188" pos="0.026875 0 0" type="box" contype="0" conaffinity="0" rgba="0.35 0.5 0.75 1" density="1200"/>
+            <geom name="fin_6" size="0.003125 9.55e-05 0.0225313" pos="0.033125 0 0" type="box" contype="0" conaffinity="0" rgba="0.35 0.5 0.75 1" density="1200"/>
+            <geom name="fin_7" size="0.003125 9.55e-05 0.0248438" pos="0.039375 0 0" type="box" contype="0" conaffinity="0" rgba="0.35 0.5 0.75 1" density="1200"/>
           </body>
         </body>
       </body>

@@ -1,0 +1,111 @@
+"""Figures (matplotlib, no display needed): a trial's speed and tail angle, the HCM fish's tail
+against the reference's (like the paper's Fig. 3C), simulated against paper speeds (like Fig. 6),
+and the theory's design maps (like Fig. 2C/F). Each file is written to a temporary name and
+renamed: complete or absent.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from hcm_swim import analysis  # noqa: E402
+from hcm_swim.rerun_log import _file_mode  # noqa: E402
+
+
+def _save(fig, path: pathlib.Path) -> pathlib.Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=120, bbox_inches="tight")
+        os.chmod(tmp, _file_mode())
+        os.replace(tmp, path)
+    finally:
+        plt.close(fig)
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return path
+
+
+def period_averaged_speed(time_s: np.ndarray, head_xy_m: np.ndarray, frequency_hz: float) -> tuple[np.ndarray, np.ndarray]:
+    """Speed of the head's one-period moving-average track [m/s], at the window centres [s]."""
+    dt = float(np.median(np.diff(time_s)))
+    per = max(1, round(1.0 / (frequency_hz * dt)))
+    track = analysis._moving_average(head_xy_m, per)
+    t = time_s[: len(track)] + 0.5 * (per - 1) * dt
+    if len(t) < 2:
+        return t, np.zeros(len(t))
+    return t, np.linalg.norm(np.gradient(track, t, axis=0), axis=1)
+
+
+def plot_trial(name: str, result, folder: pathlib.Path, paper_speed_m_s: float | None = None) -> list[pathlib.Path]:
+    """``<name>_speed.png`` (speed over time) and ``<name>_tail_angle.png`` (psi_l over time)."""
+    s = result.summary
+    t, v = period_averaged_speed(result.time_s, result.head_xy_m, s.frequency_hz)
+    fig, ax = plt.subplots(figsize=(6, 3.2))
+    ax.plot(t, 100 * v, label="simulated (one-period average)")
+    ax.axvspan(s.window_start_s, s.window_end_s, color="0.9", label="steady window")
+    ax.axhline(100 * s.speed_m_s, color="C0", ls="--", lw=1, label=f"steady mean {100 * s.speed_m_s:.1f} cm/s")
+    if paper_speed_m_s:
+        ax.axhline(100 * paper_speed_m_s, color="C3", ls=":", label=f"paper {100 * paper_speed_m_s:.1f} cm/s")
+    ax.set(xlabel="time [s]", ylabel="speed [cm/s]", title=f"{name}: forward speed")
+    ax.legend(fontsize=7, loc="lower right")
+    speed = _save(fig, folder / f"{name}_speed.png")
+    fig, ax = plt.subplots(figsize=(6, 3.2))
+    ax.plot(result.time_s, result.tail_angle_deg, lw=1)
+    ax.set(xlabel="time [s]", ylabel="tail angle psi_l [deg]", title=f"{name}: tail angle")
+    tail = _save(fig, folder / f"{name}_tail_angle.png")
+    return [speed, tail]
+
+
+def plot_tail_comparison(hcm, reference, folder: pathlib.Path, periods: float = 2.0) -> pathlib.Path:
+    """The HCM fish's tail angle against the reference's over the last periods (cf. Fig. 3C)."""
+    fig, ax = plt.subplots(figsize=(6, 3.2))
+    for result, label, color in ((hcm, "HCM fish", "C3"), (reference, "reference", "C0")):
+        f = result.summary.frequency_hz
+        keep = result.time_s >= result.time_s[-1] - periods / f
+        t = result.time_s[keep] - result.time_s[keep][0]
+        ax.plot(t, result.tail_angle_deg[keep], color=color, label=label)
+        ax.fill_between(t, result.tail_angle_deg[keep].min(), result.tail_angle_deg[keep].max(), color=color,
+                        alpha=0.08)
+    ax.set(xlabel="time [s]", ylabel="tail angle psi_l [deg]", title="tail angle, HCM vs reference (cf. Fig. 3C)")
+    ax.legend(fontsize=8)
+    return _save(fig, folder / "tail_angle_hcm_vs_reference.png")
+
+
+def plot_speeds_vs_paper(records: list[dict], folder: pathlib.Path) -> pathlib.Path:
+    """Simulated and paper speeds [BL/s] against tail-beat frequency (cf. Fig. 6; the paper's
+    other swimmers are left out: the text gives their speeds but not their frequencies)."""
+    fig, ax = plt.subplots(figsize=(5, 3.5))
+    for k, r in enumerate(records):
+        color = f"C{k}"
+        ax.scatter(r["frequency_hz"], r["speed_bl_s"], color=color, marker="o", label=f"{r['name']} (sim)")
+        if r.get("paper_speed_bl_s"):
+            ax.scatter(r["frequency_hz"], r["paper_speed_bl_s"], facecolors="none", edgecolors=color, marker="s",
+                       s=60, label=f"{r['name']} (paper)")
+    ax.set(xlabel="tail-beat frequency [Hz]", ylabel="speed [BL/s]", title="simulated vs paper (cf. Fig. 6)")
+    ax.set_xlim(0, 4)
+    ax.set_ylim(0, None)
+    ax.legend(fontsize=6)
+    return _save(fig, folder / "speed_vs_frequency.png")
+
+
+def plot_design_maps(grid, folder: pathlib.Path) -> list[pathlib.Path]:
+    """psi_l and U_barr L1/EI over theta and gamma_s (cf. Fig. 2C/F); 0 = not bistable."""
+    out = []
+    for values, label, stem in ((grid.psi_l_deg, "psi_l [deg]", "design_map_psi_l"),
+                                (grid.u_barr_dimensionless, "U_barr L1 / EI [-]", "design_map_u_barr")):
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        mesh = ax.pcolormesh(grid.theta_deg, grid.gamma_s, values, shading="nearest", cmap="viridis")
+        fig.colorbar(mesh, ax=ax, label=label)
+        ax.set(xlabel="theta [deg]", ylabel="gamma_s [-]", title=f"{label} (cf. Fig. 2C/F)")
+        out.append(_save(fig, folder / f"{stem}.png"))
+    return out

@@ -1,0 +1,109 @@
+"""Videos, rerun logs, plots and progress: they read back, hold the run's numbers, change nothing."""
+
+import dataclasses
+import json
+import os
+
+import numpy as np
+import pytest
+
+from hcm_swim.cli import main
+from hcm_swim.render import VideoObserver, VideoSettings
+from hcm_swim.rerun_log import RerunLogger, inspect_rrd
+from hcm_swim.swim import run_trial
+from hcm_swim.trial_scenario import load_trial_scenario
+
+DURATION = 0.7  # s: two servo periods
+
+
+def _run(observers=()):
+    s = load_trial_scenario("fig4_servo")
+    settings = dataclasses.replace(s.settings, duration_s=DURATION, transient_s=0.0)
+    return run_trial(s.design, s.drive, settings, s.resolution, s.assembly, s.water, s.coefficients, s.terms,
+                     observers=observers)
+
+
+@pytest.fixture(scope="module")
+def filmed(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("outputs")
+    video = VideoObserver(folder / "run.mp4", VideoSettings(width=160, height=120, fps=20.0, slow_motion=2.0))
+    log = RerunLogger(folder / "run.rrd")
+    result = _run([video, log])
+    return folder, result
+
+
+def test_video_reads_back_with_frames_at_the_video_rate_and_is_not_blank(filmed):
+    import imageio_ffmpeg
+    import mediapy
+
+    folder, _ = filmed
+    mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
+    frames = mediapy.read_video(str(folder / "run.mp4"))
+    # One frame per 1 / (fps x slow motion) = 25 ms of simulated time, the first at t = 0.
+    assert frames.shape == (len(np.arange(0.0, DURATION + 1e-9, 1 / 40)), 120, 160, 3)
+    assert frames.std() > 5  # not a blank image
+    # The tail moves: some frame differs from the first in over 0.2 % of its pixels (by > 20 levels).
+    changed = (np.abs(frames.astype(int) - frames[0].astype(int)) > 20).any(axis=-1).mean(axis=(1, 2))
+    assert changed.max() > 0.002  # >= ~40 of the 19200 pixels: the fin crossing the frame
+    assert not [p for p in os.listdir(folder) if p.startswith(".")]  # no temporary files left
+
+
+def test_rerun_log_reads_back_with_the_trials_values(filmed):
+    folder, result = filmed
+    contents = inspect_rrd(folder / "run.rrd")
+    for entity in ("/fish/head", "/fish/fin", "/fish/ribbon/arm_pos", "/fish/ribbon/arm_neg",
+                   "/series/tail_angle_deg", "/series/forward_speed_m_s", "/series/tail_angular_speed_deg_s",
+                   "/series/drive_signal", "/series/fin_fluid_force_n", "/series/head_yaw_deg"):
+        assert entity in contents, entity
+    tail = contents["/series/tail_angle_deg"]
+    np.testing.assert_allclose(tail["values"], result.tail_angle_deg, rtol=1e-12)
+    assert tail["time_range_s"] == pytest.approx([0.0, DURATION], abs=1e-6)
+    np.testing.assert_allclose(contents["/series/drive_signal"]["values"], result.drive_signal, rtol=1e-12)
+    assert contents["/fish/head"]["rows"] == pytest.approx(DURATION * 100, abs=2)  # shapes at 100 Hz
+    assert contents["/series/fin_fluid_force_n"]["max"] > 0.1  # N: the water pushes on the fin
+
+
+def test_video_and_logging_do_not_change_the_results(filmed):
+    _, observed = filmed
+    plain = _run()
+    np.testing.assert_array_equal(plain.head_xy_m, observed.head_xy_m)
+    np.testing.assert_array_equal(plain.tail_angle_deg, observed.tail_angle_deg)
+    assert plain.summary == observed.summary
+
+
+def test_plots_are_written(tmp_path, filmed):
+    from hcm_swim.plots import plot_design_maps, plot_speeds_vs_paper, plot_tail_comparison, plot_trial
+    from hcm_swim.theory import design_map
+
+    _, result = filmed
+    written = plot_trial("fig4_servo", result, tmp_path, paper_speed_m_s=0.436)
+    written.append(plot_tail_comparison(result, result, tmp_path))
+    written.append(plot_speeds_vs_paper([{"name": "fig4_servo", "frequency_hz": 3.0, "speed_bl_s": 0.8,
+                                          "paper_speed_bl_s": 2.03}], tmp_path))
+    written += plot_design_maps(design_map(np.array([-10.0, 0.0, 10.0]), np.array([2.0, 6.0]),
+                                           load_trial_scenario("fig4_servo").design.material), tmp_path)
+    for path in written:
+        assert path.exists() and path.stat().st_size > 5000, path  # a PNG with content
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_command_line_video_rerun_plot_and_inspect(tmp_path, capsys):
+    video, rrd, plots = tmp_path / "a.mp4", tmp_path / "a.rrd", tmp_path / "plots"
+    assert main(["trial", "fig4_servo", "--duration", "0.4", "--set", "trial.transient_s=0", "--json",
+                 "--video", str(video), "--video-size", "96x64", "--rerun", str(rrd), "--plot", str(plots)]) == 0
+    record = json.loads(capsys.readouterr().out)  # --json: nothing but the JSON on stdout
+    assert record["sim_time_s"] == pytest.approx(0.4)
+    assert video.stat().st_size > 0 and rrd.stat().st_size > 0
+    assert sorted(p.name for p in plots.iterdir()) == ["fig4_servo_speed.png", "fig4_servo_tail_angle.png"]
+    assert main(["inspect", str(rrd), "--json"]) == 0
+    contents = json.loads(capsys.readouterr().out)
+    assert contents["/series/tail_angle_deg"]["rows"] == 401
+    assert main(["inspect", str(tmp_path / "missing.rrd")]) == 2
+    assert "cannot read" in capsys.readouterr().err
+    assert main(["trial", "fig4_servo", "--video", str(video), "--video-size", "big"]) == 2
+
+
+def test_progress_is_quiet_when_piped(capsys):
+    from hcm_swim.cli import _progress
+    assert _progress("x", 1.0, quiet=False) is None  # pytest captures stderr: not a terminal
+    assert _progress("x", 1.0, quiet=True) is None
