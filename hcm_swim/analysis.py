@@ -4,7 +4,7 @@ Definitions (docs/swimming.md):
 
 * steady window: whole tail-beat periods after ``transient_s`` (rounded up to a whole period);
 * speed: path length of the head's period-averaged track (a one-period moving average, which
-  removes the recoil) over the window, divided by its duration. The paper measures the servo fish
+  removes the recoil) over the window, divided by its duration (it needs two whole periods). The paper measures the servo fish
   along a circular path the same way (path length / time);
 * straightness: net displacement / path length of that track (1 for a straight path);
 * yaw: peak-to-peak of the head's yaw about its period average, median over periods;
@@ -79,12 +79,15 @@ def summarize(time_s: np.ndarray, head_xy_m: np.ndarray, head_yaw_rad: np.ndarra
     yaw = np.unwrap(head_yaw_rad)
     track = _moving_average(head_xy_m, per)  # track[i] averages samples i .. i + per - 1
     t_track = time_s[: len(track)] + 0.5 * (per - 1) * dt
-    inside = (t_track >= start - 1e-9) & (t_track <= end - 1.0 / frequency_hz + 1e-9)
+    # Track points whose one-period average lies inside the window: centres from start + T/2 to
+    # end - T/2, (periods - 1) periods apart. One period gives no speed (NaN, null in JSON).
+    half = 0.5 / frequency_hz
+    inside = (t_track >= start + half - 0.5 * dt - 1e-9) & (t_track <= end - half + 0.5 * dt + 1e-9)
     seg = track[inside]
-    duration = (seg.shape[0] - 1) * dt if seg.shape[0] > 1 else float("nan")
+    duration = (seg.shape[0] - 1) * dt if periods >= 2 and seg.shape[0] > 1 else float("nan")
     path = float(np.sum(np.linalg.norm(np.diff(seg, axis=0), axis=1))) if seg.shape[0] > 1 else 0.0
     net = float(np.linalg.norm(seg[-1] - seg[0])) if seg.shape[0] > 1 else 0.0
-    speed = path / duration if duration > 0 else 0.0
+    speed = path / duration if duration > 0 else float("nan")
     w = (time_s >= start - 1e-9) & (time_s <= end + 1e-9)
     rate = np.gradient(tail_angle_deg, time_s)
     yaw_avg = _moving_average(yaw, per)
@@ -110,14 +113,14 @@ def summarize(time_s: np.ndarray, head_xy_m: np.ndarray, head_yaw_rad: np.ndarra
     amplitude_te = float(np.median(p2p_te))
     turn = float((yaw[w][-1] - yaw[w][0]) / (time_s[w][-1] - time_s[w][0]))
     return TrialSummary(
-        speed_m_s=speed, net_speed_m_s=net / duration if duration > 0 else 0.0,
+        speed_m_s=speed, net_speed_m_s=net / duration if duration > 0 else float("nan"),
         straightness=net / path if path > 0 else float("nan"), turn_rate_deg_s=math.degrees(turn),
         yaw_peak_to_peak_deg=math.degrees(float(np.median(p2p_yaw))) if p2p_yaw else float("nan"),
         tail_angle_amplitude_deg=0.5 * float(np.ptp(psi)), tail_angle_min_deg=float(psi.min()),
         tail_angle_max_deg=float(psi.max()), tail_peak_angular_speed_deg_s=float(np.median(peak_rate)),
         tail_swing_speed_deg_s=float(np.median(swings)) if swings else 0.0,
         tail_beat_amplitude_m=amplitude_te,
-        strouhal=frequency_hz * amplitude_te / speed if speed > 0 else float("inf"),
+        strouhal=frequency_hz * amplitude_te / speed if speed > 0 else float("nan"),
         crossings_per_period=crossings / periods, frequency_hz=frequency_hz, body_length_m=body_length_m,
         window_start_s=start, window_end_s=end, periods=periods)
 

@@ -45,7 +45,7 @@ def trial_record(scenario: TrialScenario, result: TrialResult) -> dict[str, Any]
         "paper_speed_bl_s": paper_bl,
         "paper_speed_cm_s": paper.get("speed_cm_s"),
         "paper_tail_peak_angular_speed_deg_s": paper.get("tail_peak_angular_speed_deg_s"),
-        "rel_error": (s["speed_bl_s"] - paper_bl) / paper_bl if paper_bl else None,
+        "rel_error": (s["speed_bl_s"] - paper_bl) / paper_bl if paper_bl and math.isfinite(s["speed_bl_s"]) else None,
         "summary": s,
         "mujoco_warnings": result.mujoco_warnings,
         "mujoco_version": mujoco.__version__,
@@ -58,7 +58,8 @@ def reproduce_table(records: list[dict[str, Any]]) -> dict[str, Any]:
     """The three trials and the HCM / reference speed ratio."""
     by_name = {r["name"]: r for r in records}
     hcm, ref = by_name.get("fig3_pneumatic_hcm"), by_name.get("fig3_pneumatic_reference")
-    ratio = hcm["speed_cm_s"] / ref["speed_cm_s"] if hcm and ref and ref["speed_cm_s"] else None
+    ratio = (hcm["speed_cm_s"] / ref["speed_cm_s"]
+             if hcm and ref and hcm["speed_cm_s"] is not None and ref["speed_cm_s"] else None)
     return {"trials": records, "hcm_reference_speed_ratio": ratio,
             "paper_hcm_reference_speed_ratio": PAPER_HCM_REFERENCE_RATIO,
             "wall_time_s": sum(r["wall_time_s"] for r in records), "mujoco_version": mujoco.__version__}

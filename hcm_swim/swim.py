@@ -160,7 +160,7 @@ def _run_trial(design, drive, settings, resolution, assembly, water, coefficient
     dt = m.opt.timestep
     steps = round(settings.duration_s / dt)
     n_rec = steps // settings.record_every + 1
-    rec = {k: np.zeros(n_rec) for k in ("t", "x", "y", "yaw", "psi", "te", "sig")}
+    rec = {k: np.zeros(n_rec) for k in ("t", "yaw", "psi", "te", "sig")}
     rec_xy = np.zeros((n_rec, 2))
 
     def record(j: int) -> None:

@@ -207,3 +207,12 @@ def test_shipped_fish_mjcf_loads_with_its_tank_scene(name):
             for _ in range(100):
                 stepping.step(model, data, "viewer check")
         assert np.isfinite(data.qpos).all()
+
+
+def test_speed_needs_two_whole_periods():
+    # One steady period leaves a single point of the period-averaged track: no speed, not a zero.
+    f = 2.0
+    t = np.arange(0, 1.2, 1e-3)
+    xy = np.column_stack([-0.2 * t, np.zeros_like(t)])
+    s = analysis.summarize(t, xy, 0 * t, 30 * np.sin(2 * math.pi * f * t), 0 * t, f, 0.5, 0.2)
+    assert s.periods == 1 and math.isnan(s.speed_m_s)
