@@ -77,7 +77,7 @@ def summarize(time_s: np.ndarray, head_xy_m: np.ndarray, head_yaw_rad: np.ndarra
     dt = float(np.median(np.diff(time_s)))
     per = max(1, round(1.0 / (frequency_hz * dt)))  # samples per period
     yaw = np.unwrap(head_yaw_rad)
-    track = _moving_average(head_xy_m, per)  # track[i] averages samples i .. i + per - 1
+    track = moving_average(head_xy_m, per)  # track[i] averages samples i .. i + per - 1
     t_track = time_s[: len(track)] + 0.5 * (per - 1) * dt
     # Track points whose one-period average lies inside the window: centres from start + T/2 to
     # end - T/2, (periods - 1) periods apart. One period gives no speed (NaN, null in JSON).
@@ -90,15 +90,17 @@ def summarize(time_s: np.ndarray, head_xy_m: np.ndarray, head_yaw_rad: np.ndarra
     speed = path / duration if duration > 0 else float("nan")
     w = (time_s >= start - 1e-9) & (time_s <= end + 1e-9)
     rate = np.gradient(tail_angle_deg, time_s)
-    yaw_avg = _moving_average(yaw, per)
-    yaw_detrended = yaw[: len(yaw_avg)] - yaw_avg
+    yaw_avg = moving_average(yaw, per)  # centred on sample i + (per - 1) // 2
+    lag = (per - 1) // 2
+    yaw_detrended = yaw[lag: lag + len(yaw_avg)] - yaw_avg
+    yaw_time = time_s[lag: lag + len(yaw_avg)]
     p2p_yaw, peak_rate, p2p_te = [], [], []
     for k in range(periods):
         a, b = start + k / frequency_hz, start + (k + 1) / frequency_hz
         sel = (time_s >= a - 1e-9) & (time_s < b - 1e-9)
         peak_rate.append(float(np.max(np.abs(rate[sel]))))
         p2p_te.append(float(np.ptp(trailing_edge_m[sel])))
-        sy = sel[: len(yaw_detrended)]
+        sy = (yaw_time >= a - 1e-9) & (yaw_time < b - 1e-9)
         if sy.any():
             p2p_yaw.append(float(np.ptp(yaw_detrended[sy])))
     swings = []
@@ -118,7 +120,7 @@ def summarize(time_s: np.ndarray, head_xy_m: np.ndarray, head_yaw_rad: np.ndarra
         yaw_peak_to_peak_deg=math.degrees(float(np.median(p2p_yaw))) if p2p_yaw else float("nan"),
         tail_angle_amplitude_deg=0.5 * float(np.ptp(psi)), tail_angle_min_deg=float(psi.min()),
         tail_angle_max_deg=float(psi.max()), tail_peak_angular_speed_deg_s=float(np.median(peak_rate)),
-        tail_swing_speed_deg_s=float(np.median(swings)) if swings else 0.0,
+        tail_swing_speed_deg_s=float(np.median(swings)) if swings else float("nan"),
         tail_beat_amplitude_m=amplitude_te,
         strouhal=frequency_hz * amplitude_te / speed if speed > 0 else float("nan"),
         crossings_per_period=crossings / periods, frequency_hz=frequency_hz, body_length_m=body_length_m,
@@ -141,7 +143,7 @@ def _swing_speed(t: np.ndarray, psi: np.ndarray) -> float | None:
     return 0.8 * abs(swing) / (t[i90] - t[i10])
 
 
-def _moving_average(x: np.ndarray, n: int) -> np.ndarray:
+def moving_average(x: np.ndarray, n: int) -> np.ndarray:
     """Mean of x[i:i+n] for each i (along axis 0)."""
     c = np.cumsum(np.concatenate([np.zeros((1,) + x.shape[1:]), x]), axis=0)
     return (c[n:] - c[:-n]) / n

@@ -18,6 +18,7 @@ from hcm_swim.report import (REPRODUCE_SCENARIOS, format_reproduce, format_trial
                              write_json, write_trial)
 from hcm_swim.trial_scenario import load_trial_scenario
 from hcm_swim.scenario import MechanismScenario, ScenarioError, load_scenario
+from hcm_swim import stepping
 from hcm_swim.stepping import SimulationDiverged
 from hcm_swim.theory import design_map
 
@@ -38,16 +39,20 @@ def main(argv: list[str] | None = None) -> int:
     logger = logging.getLogger("hcm_swim.mujoco")
     logger.addHandler(logging.NullHandler())
     logger.propagate = False
-    mujoco.set_mju_user_warning(lambda message: logger.warning(message))
+    stepping.set_warning_handler(lambda message: logger.warning(message))
     try:
         if args.func in (_theory, _mechanism):
             return args.func(load_scenario(args.scenario, args.overrides), args)
         return args.func(args)
-    except (ScenarioError, SimulationDiverged, RuntimeError) as err:
+    except (ScenarioError, SimulationDiverged, RuntimeError, ValueError) as err:
         print(f"hcm-swim: error: {err}", file=sys.stderr)
         return 2
+    except OSError as err:
+        print(f"hcm-swim: error: {err.strerror or err}: {err.filename or ''}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
-        print("hcm-swim: interrupted; nothing was written", file=sys.stderr)
+        print("hcm-swim: interrupted; files written so far are complete, nothing is half-written",
+              file=sys.stderr)
         return 130
 
 
@@ -135,7 +140,18 @@ def _video_settings(args):
                             "(expected e.g. --video-size 640x480 --slow-motion 4)") from None
 
 
+def _check_outputs(folders=(), files=()) -> None:
+    """Refuses output paths that cannot be written, before a run spends its time."""
+    for folder in folders:
+        if folder and pathlib.Path(folder).exists() and not pathlib.Path(folder).is_dir():
+            raise ScenarioError(f"{folder} exists and is not a folder (--out / --plot take a folder)")
+    for file in files:
+        if file and pathlib.Path(file).is_dir():
+            raise ScenarioError(f"{file} is a folder (--video / --rerun take a file name)")
+
+
 def _trial(args) -> int:
+    _check_outputs((args.out, args.plot), (args.video, args.rerun))
     scenario = load_trial_scenario(args.scenario, args.overrides, duration_s=args.duration)
     observers = []
     if args.video:
@@ -161,6 +177,7 @@ def _trial(args) -> int:
 
 
 def _reproduce(args) -> int:
+    _check_outputs((args.out, args.plot))
     records, results = [], {}
     for name in REPRODUCE_SCENARIOS:
         scenario = load_trial_scenario(name, duration_s=args.duration)

@@ -9,9 +9,7 @@ experiments; speed trials run through ``hcm-swim trial``.
 
 from __future__ import annotations
 
-import os
 import pathlib
-import tempfile
 
 import mujoco
 
@@ -56,6 +54,5 @@ def export_fish(fish: FishModel, data: mujoco.MjData, folder: pathlib.Path) -> N
 
 
 def _write(path: pathlib.Path, text: str) -> None:
-    with tempfile.NamedTemporaryFile("w", dir=path.parent, prefix=f".{path.name}.", delete=False) as tmp:
-        tmp.write(text)
-    os.replace(tmp.name, path)
+    from hcm_swim.report import _atomic_write
+    _atomic_write(path, text.encode())

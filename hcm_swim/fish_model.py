@@ -77,6 +77,10 @@ class FinDesign:
     material: Material
     stiffness_scale: float = 1.0
 
+    def __post_init__(self) -> None:
+        if not self.stiffness_scale > 0:
+            raise ValueError(f"fin.stiffness_scale must be > 0, got {self.stiffness_scale}")
+
     # Pseudo-rigid-body model of a cantilever (Howell, Compliant Mechanisms, 2001, ch. 5): the
     # fin bends like a rigid plate on a torsion spring at (1 - gamma) of its chord from the rivet,
     # gamma = 0.85, of stiffness gamma K_theta E I / c with K_theta = 2.65.
@@ -109,9 +113,12 @@ class FinDesign:
 
     @property
     def added_mass_factor(self) -> float:
-        """3D added-mass factor K of a plate of the fin's aspect ratio (fluid.plate_added_mass_factor)."""
-        mean_span = self.area_m2 / self.chord_m
-        return fluid.plate_added_mass_factor(max(mean_span, self.chord_m) / min(mean_span, self.chord_m))
+        """Factor on the chord-wise strips' added mass (rho pi s^2 / 4 per unit chord, ~rho pi s^2 c / 4
+        in all) that gives a plate's 3D added mass K rho pi a^2 b / 4 (a the short side, b the long one,
+        fluid.plate_added_mass_factor): K when the span is the short side, K c / s when the chord is."""
+        span = self.area_m2 / self.chord_m
+        short, long = min(span, self.chord_m), max(span, self.chord_m)
+        return fluid.plate_added_mass_factor(long / short) * short**2 * long / (span**2 * self.chord_m)
 
 
 @dataclasses.dataclass(frozen=True)

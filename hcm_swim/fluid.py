@@ -14,11 +14,14 @@ Each panel carries, per step (all SI):
 * skin friction          F = -1/2 rho C_f A_wet |v_t| v_t,  C_f = 1.328 / sqrt(Re_L)   (Blasius,
   laminar: Re_L = |v_t| L / nu is 1e3-4e4 here, far below transition at ~5e5)
 * added mass along n     m_a = rho pi s^2 / 4 per unit length for a strip of span s (potential
-  flow; Lighthill 1960). The inertial part -m_a (n . a) n is put into the mass matrix,
+  flow; Lighthill 1960). The inertial part -m_a (n . J qacc) n is put into the mass matrix,
   M += m_a J_n^T J_n, between ``mj_step1`` and ``mj_step2`` (the discrete integrator reads the
   modified, refactored M: measured in tests/test_fluid.py), so that it is implicit: as an explicit
   force from the last step's acceleration an added mass 25x the ribbon's own mass is unstable. The
-  rest of d/dt(m_a v_n n), -m_a ((dn/dt . v) n + v_n dn/dt), is applied as a force.
+  rate-of-normal part of d/dt(m_a v_n n), -m_a ((dn/dt . v) n + v_n dn/dt), is applied as a force.
+  Left out: the velocity-product part of the point's acceleration, -m_a (n . dJ/dt qvel) n
+  (centripetal and Coriolis terms of the kinematic chain; ~2e-3 N summed on the HCM fish, against
+  ~3e-2 N of drag).
 * buoyancy               F = rho g V (up); the weight is MuJoCo's gravity on the body masses.
 * trailing edge          F = m w u n - 1/2 m w^2 tau at the fin's trailing edge (m the added mass
   per unit length there, tau the unit tangent towards the edge, n the normal, u and w the edge's
@@ -168,7 +171,7 @@ def _angular_velocities(model: mujoco.MjModel, data: mujoco.MjData, bodies: np.n
     return data.cvel[bodies, :3].copy()
 
 
-def _dof_chains(model: mujoco.MjModel, bodies: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _dof_chains(model: mujoco.MjModel, bodies: np.ndarray) -> tuple[np.ndarray, np.ndarray, list[int]]:
     """For each body: the DOFs that move it (its own and its ancestors'), padded with the dummy
     index nv to a common length C, and for every pair (a, b) of them the index of entry
     (max, min) in MuJoCo's CSR mass matrix ``mjData.M`` (lower triangle; a dummy index one past

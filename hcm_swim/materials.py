@@ -69,9 +69,10 @@ PAPER = Material("paper", young_pa=4e9, density_kg_m3=800.0, poisson=0.30, loss_
 MATERIALS: dict[str, Material] = {m.name: m for m in (PLASTIC, STEEL, PAPER)}
 
 
-def material_by_name(name: str, **overrides: float) -> Material:
-    """Returns the named material, with any field overridden (e.g. ``poisson=0.4``)."""
+def material_by_name(name: str, field: str = "clip.material", **overrides: float) -> Material:
+    """Returns the named material, with any field overridden (e.g. ``poisson=0.4``); ``field`` names
+    the scenario key in the error."""
     if name not in MATERIALS:
         raise ValueError(
-            f"clip.material: unknown material {name!r}; choose one of {sorted(MATERIALS)}")
+            f"{field}: unknown material {name!r}; choose one of {sorted(MATERIALS)}")
     return dataclasses.replace(MATERIALS[name], **overrides) if overrides else MATERIALS[name]

@@ -39,7 +39,7 @@ def period_averaged_speed(time_s: np.ndarray, head_xy_m: np.ndarray, frequency_h
     """Speed of the head's one-period moving-average track [m/s], at the window centres [s]."""
     dt = float(np.median(np.diff(time_s)))
     per = max(1, round(1.0 / (frequency_hz * dt)))
-    track = analysis._moving_average(head_xy_m, per)
+    track = analysis.moving_average(head_xy_m, per)
     t = time_s[: len(track)] + 0.5 * (per - 1) * dt
     if len(t) < 2:
         return t, np.zeros(len(t))

@@ -17,6 +17,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from hcm_swim.rerun_log import _file_mode
 from hcm_swim.swim import TrialResult
 from hcm_swim.trial_scenario import TrialScenario
 
@@ -117,9 +118,16 @@ def write_json(path: pathlib.Path, obj: Any) -> None:
 
 
 def _atomic_write(path: pathlib.Path, payload: bytes) -> None:
-    with tempfile.NamedTemporaryFile(dir=path.parent, prefix=f".{path.name}.", delete=False) as tmp:
-        tmp.write(payload)
-    os.replace(tmp.name, path)
+    """Writes to a temporary name beside ``path`` and renames it: complete or absent."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(payload)
+        os.chmod(tmp, _file_mode())
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
 
 
 def _finite(obj: Any) -> Any:

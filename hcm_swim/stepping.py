@@ -49,12 +49,21 @@ def warning_counts(data: mujoco.MjData) -> dict[str, int]:
 
 
 _quiet_depth = 0
+_warning_handler = None  # the handler installed with set_warning_handler (None: MuJoCo's printer)
+
+
+def set_warning_handler(handler) -> None:
+    """Installs ``handler(message)`` for MuJoCo's warnings (None: MuJoCo's default printer), and
+    remembers it so that ``quiet_mujoco_warnings`` puts it back."""
+    global _warning_handler
+    _warning_handler = handler
+    mujoco.set_mju_user_warning(handler)
 
 
 @contextlib.contextmanager
 def quiet_mujoco_warnings() -> Iterator[None]:
     """Keeps MuJoCo's per-step warning text off stderr (the counters in mjData.warning still count,
-    and fatal ones still raise through ``check``); restores MuJoCo's default printer afterwards.
+    and fatal ones still raise through ``check``); restores the installed handler afterwards.
     Nests."""
     global _quiet_depth
     if _quiet_depth == 0:
@@ -65,7 +74,7 @@ def quiet_mujoco_warnings() -> Iterator[None]:
     finally:
         _quiet_depth -= 1
         if _quiet_depth == 0:
-            mujoco.set_mju_user_warning(None)
+            mujoco.set_mju_user_warning(_warning_handler)
 
 
 class ElasticEnergyMeter:

@@ -4,8 +4,9 @@ The paper's reference fish uses "a mono-stable plastic sheet made of the same ma
 actuated by the same actuators" (Fig. 3), and its tail swings about as far as the HCM fish's. The
 strip runs from the head (its first edge clamped there, like the clip's core centre) to a rivet
 body at its far end that carries the fin, as in the clip. The actuators push the strip's vertex
-at the actuator length L_a from the clamp sideways (the same equivalent force as on the clip's
-core ends, F = p A e / L_a), through the same tendon name ``core_push``.
+at the actuator length L_a from the clamp sideways, with the same actuator model as on the clip's
+core ends (a lateral spring whose rest position the pressure moves, fish_model.PneumaticActuator),
+through the same tendon name ``core_push``.
 
 The object mimics the parts of ``ClipModel`` that the fish and the trial use (``model``,
 ``flat_polylines``, ``tip_tangents``, ``set_closing``), so the fish builder, the fluid model and

@@ -136,8 +136,13 @@ def run_trial(design: FishDesign, drive: Drive, settings: TrialSettings = TrialS
         for observer in observers:
             observer.abort()
         raise
-    for observer in observers:
-        observer.finish(result)
+    for k, observer in enumerate(observers):
+        try:
+            observer.finish(result)
+        except BaseException:
+            for other in observers[k + 1:]:
+                other.abort()
+            raise
     return result
 
 

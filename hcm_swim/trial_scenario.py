@@ -11,7 +11,7 @@ A fish lives in ``models/<fish>/fish.toml`` (what the robot is):
 
 A trial scenario (``scenarios/fig3_pneumatic_hcm.toml``: what is done with it):
 
-    [trial]     fish, duration_s, transient_s, tethered, record_every
+    [trial]     fish, duration_s, transient_s, tethered, record_every, mirror
     [drive]     frequency_hz, pressure_kpa (pneumatic), servo_amplitude_deg (servo)
     [paper]     speed_bl_s, speed_cm_s, tail_peak_angular_speed_deg_s (for the comparison only)
     [sim]       elements, timestep_s, solver_iterations, solver_tolerance
@@ -59,7 +59,8 @@ _FISH_SECTIONS: dict[str, dict[str, Any]] = {
 }
 _TRIAL_SECTIONS: dict[str, dict[str, Any]] = {
     **_FISH_SECTIONS,
-    "trial": {"fish": str, "duration_s": float, "transient_s": float, "tethered": bool, "record_every": int},
+    "trial": {"fish": str, "duration_s": float, "transient_s": float, "tethered": bool, "record_every": int,
+              "mirror": bool},
     "drive": {"frequency_hz": float, "pressure_kpa": float, "servo_amplitude_deg": float},
     "paper": {"speed_bl_s": float, "speed_cm_s": float, "tail_peak_angular_speed_deg_s": float,
               "source": str},
@@ -135,13 +136,19 @@ def load_trial_scenario(scenario: str | pathlib.Path, overrides: list[str] | tup
             raise ScenarioError("drive.servo_amplitude_deg must be > 0 for a servo fish")
         trial_t = {k: v for k, v in merged.get("trial", {}).items() if k != "fish"}
         settings = TrialSettings(**trial_t)
-        period = 1.0 / drive.frequency_hz
-        if math.ceil(settings.transient_s / period - 1e-9) * period + period > settings.duration_s + 1e-9:
-            raise ScenarioError(
-                f"trial.duration_s = {settings.duration_s:g} s holds no whole tail-beat period "
-                f"({period:.3f} s) after trial.transient_s = {settings.transient_s:g} s "
-                "(hint: a longer --duration or a shorter trial.transient_s)")
         resolution = Resolution(**merged.get("sim", {}))
+        period = 1.0 / drive.frequency_hz
+        if math.ceil(settings.transient_s / period - 1e-9) * period + 2 * period > settings.duration_s + 1e-9:
+            raise ScenarioError(
+                f"trial.duration_s = {settings.duration_s:g} s holds fewer than two whole tail-beat periods "
+                f"({period:.3f} s each) after trial.transient_s = {settings.transient_s:g} s, and the "
+                "steady speed needs two (hint: a longer --duration or a shorter trial.transient_s)")
+        if settings.record_every * resolution.timestep_s > period / 50:
+            raise ScenarioError(
+                f"trial.record_every = {settings.record_every} records every "
+                f"{settings.record_every * resolution.timestep_s * 1e3:g} ms, fewer than 50 samples per "
+                f"tail-beat period ({period * 1e3:.0f} ms); hint: trial.record_every <= "
+                f"{max(1, int(period / 50 / resolution.timestep_s))}")
         assembly = AssemblySettings(**merged.get("assembly", {}))
         water = fluid.Water(**merged.get("water", {}))
         fl = merged.get("fluid", {})
@@ -170,7 +177,7 @@ def design_from_tables(name: str, tables: dict[str, Any]) -> FishDesign:
         for key in ("length_mm", "width_mm", "thickness_mm"):
             _positive(f"strip.{key}", strip_t[key])
         strip = StripDesign(strip_t["length_mm"] * 1e-3, strip_t["width_mm"] * 1e-3, strip_t["thickness_mm"] * 1e-3)
-        geometry, material, options = None, material_by_name(strip_t["material"], **tables.get("material", {})), ClipOptions()
+        geometry, material, options = None, material_by_name(strip_t["material"], "strip.material", **tables.get("material", {})), ClipOptions()
         if fish.get("prestressed", False):
             raise ScenarioError(f"fish {name!r}: a strip body cannot be prestressed (fish.prestressed = false)")
     else:
@@ -183,7 +190,7 @@ def design_from_tables(name: str, tables: dict[str, Any]) -> FishDesign:
     for key in ("chord_mm", "root_span_mm", "tip_span_mm", "thickness_mm"):
         _positive(f"fin.{key}", fin_t[key])
     fin = FinDesign(fin_t["chord_mm"] * 1e-3, fin_t["root_span_mm"] * 1e-3, fin_t["tip_span_mm"] * 1e-3,
-                    fin_t["thickness_mm"] * 1e-3, material_by_name(fin_t["material"]),
+                    fin_t["thickness_mm"] * 1e-3, material_by_name(fin_t["material"], "fin.material"),
                     fin_t.get("stiffness_scale", 1.0))
     kind = act_t.get("kind")
     if kind not in _ACTUATOR_KEYS:

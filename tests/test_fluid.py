@@ -234,3 +234,29 @@ def _plastic(model, data):
     buf = np.empty(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_PLASTIC))
     mujoco.mj_getState(model, data, buf, mujoco.mjtState.mjSTATE_PLASTIC)
     return buf
+
+
+def test_added_mass_update_equals_the_dense_sum_on_a_fish():
+    # The chain-sparse update of MuJoCo's CSR mass matrix must equal sum_k m_a J_n^T J_n computed
+    # densely from mj_jac, including the couplings between a vertex's slides and the head's DOFs.
+    from hcm_swim.swim import prepare
+    from hcm_swim.trial_scenario import load_trial_scenario
+    s = load_trial_scenario("fig4_servo")
+    fish, data = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    model = fish.model
+    fm = fluid.FluidModel(model, fish.panels, s.water, s.terms, lateral_body=fish.head_id)
+    mujoco.mj_step1(model, data)
+    before = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, before)
+    points, normals = fm.points_and_normals(data)
+    dense = np.zeros((model.nv, model.nv))
+    jac = np.zeros((3, model.nv))
+    for k in range(len(fish.panels)):
+        mujoco.mj_jac(model, data, jac, None, points[k], int(fish.panels.body[k]))
+        jn = normals[k] @ jac
+        dense += fish.panels.added_mass_kg[k] * np.outer(jn, jn)
+    fm.apply(data)
+    after = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, after)
+    np.testing.assert_allclose(after - before, dense, rtol=0, atol=1e-12 * np.abs(dense).max())
+    assert np.abs(dense[np.tril_indices(model.nv, -1)]).max() > 1e-4  # couplings were exercised

@@ -89,15 +89,15 @@ def test_plots_are_written(tmp_path, filmed):
 
 def test_command_line_video_rerun_plot_and_inspect(tmp_path, capsys):
     video, rrd, plots = tmp_path / "a.mp4", tmp_path / "a.rrd", tmp_path / "plots"
-    assert main(["trial", "fig4_servo", "--duration", "0.4", "--set", "trial.transient_s=0", "--json",
+    assert main(["trial", "fig4_servo", "--duration", "0.7", "--set", "trial.transient_s=0", "--json",
                  "--video", str(video), "--video-size", "96x64", "--rerun", str(rrd), "--plot", str(plots)]) == 0
     record = json.loads(capsys.readouterr().out)  # --json: nothing but the JSON on stdout
-    assert record["sim_time_s"] == pytest.approx(0.4)
+    assert record["sim_time_s"] == pytest.approx(0.7)
     assert video.stat().st_size > 0 and rrd.stat().st_size > 0
     assert sorted(p.name for p in plots.iterdir()) == ["fig4_servo_speed.png", "fig4_servo_tail_angle.png"]
     assert main(["inspect", str(rrd), "--json"]) == 0
     contents = json.loads(capsys.readouterr().out)
-    assert contents["/series/tail_angle_deg"]["rows"] == 401
+    assert contents["/series/tail_angle_deg"]["rows"] == 701
     assert main(["inspect", str(tmp_path / "missing.rrd")]) == 2
     assert "cannot read" in capsys.readouterr().err
     assert main(["trial", "fig4_servo", "--video", str(video), "--video-size", "big"]) == 2

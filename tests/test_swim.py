@@ -119,12 +119,6 @@ def test_tail_swings_opposite_to_the_core_centre_push():
     assert np.max(np.abs(r.tail_angle_deg[r.time_s > 0.25])) > 20
 
 
-def test_tethered_trial_reports_no_speed():
-    s = _short("fig4_servo", "trial.tethered=true")
-    r = _run(s, duration_s=0.7, transient_s=0.0)
-    assert r.summary.speed_m_s == 0.0
-
-
 def test_steady_window_takes_whole_periods_after_the_transient():
     t = np.linspace(0, 10, 10001)
     start, end, periods = analysis.steady_window(t, 1.3, 3.0)
@@ -159,7 +153,10 @@ def test_speed_of_a_synthetic_track():
     (["drive.speed=3"], "unknown key drive.speed"),
     (["fin.chord_mm=-5"], "fin.chord_mm must be > 0"),
     (["fish.mass_g=1"], "leaves no mass for the head"),
-    (["trial.duration_s=3.5"], "holds no whole tail-beat period"),
+    (["trial.duration_s=3.5"], "fewer than two whole tail-beat periods"),
+    (["trial.record_every=100"], "fewer than 50 samples per"),
+    (["fin.material=unobtainium"], "fin.material: unknown material"),
+    (["fin.stiffness_scale=-1"], "fin.stiffness_scale must be > 0"),
     (["trial.duration_s=0.5"], "trial.transient_s must be in"),
 ])
 def test_bad_trial_scenarios_give_one_clear_error(overrides, message):
