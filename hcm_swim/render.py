@@ -70,6 +70,9 @@ class VideoRecorder:
         model.vis.global_.offwidth = max(model.vis.global_.offwidth, settings.width)
         model.vis.global_.offheight = max(model.vis.global_.offheight, settings.height)
         self._renderer = mujoco.Renderer(model, settings.height, settings.width)
+        # Shadows and reflections cost ~3x on a software rasteriser (field notes) and show little here.
+        self._renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+        self._renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
         self._camera = mujoco.MjvCamera()
         self._camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
         self._camera.trackbodyid = track_body
