@@ -34,8 +34,9 @@ PAPER = {
 def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
-    # MuJoCo prints its warnings to stderr; the run detects the fatal ones itself (stepping.py)
-    # and reports them in one line, so the command line keeps them in the log only.
+    # MuJoCo prints its warnings to stderr; the run detects the fatal ones itself (stepping.py) and
+    # reports them in one line, and a trial's JSON counts the others (mujoco_warnings), so the
+    # command line sends the text to a logger that drops it.
     logger = logging.getLogger("hcm_swim.mujoco")
     logger.addHandler(logging.NullHandler())
     logger.propagate = False
