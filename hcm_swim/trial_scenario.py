@@ -37,8 +37,8 @@ from hcm_swim.clip_model import ClipOptions, Resolution
 from hcm_swim.fish_model import (FinDesign, FishDesign, FluidCoefficients, HeadDesign, PneumaticActuator,
                                  ServoActuator)
 from hcm_swim.materials import material_by_name
-from hcm_swim.scenario import (_CLIP_KEYS, _MATERIAL_KEYS, SCENARIO_DIR, ScenarioError, apply_override,
-                               check_tables, clip_from_tables, read_toml)
+from hcm_swim.scenario import (_CLIP_KEYS, _MATERIAL_KEYS, ScenarioError, apply_override, check_tables,
+                               clip_from_tables, read_toml, resolve_path)
 from hcm_swim.strip_body import StripDesign
 from hcm_swim.swim import Drive, TrialSettings
 
@@ -101,7 +101,7 @@ def fish_names() -> list[str]:
 def load_trial_scenario(scenario: str | pathlib.Path, overrides: list[str] | tuple[str, ...] = (),
                         duration_s: float | None = None) -> TrialScenario:
     """Reads a trial scenario and its fish, applies overrides (``section.key=value``), validates."""
-    path = _resolve(scenario)
+    path = resolve_path(scenario)
     raw = read_toml(path)
     if "trial" not in raw:
         raise ScenarioError(f"{path.stem} is not a trial scenario (no [trial] table); "
@@ -226,20 +226,3 @@ def _require(name: str, section: str, table: dict[str, Any], keys) -> None:
 def _positive(field: str, value: float) -> None:
     if not value > 0:
         raise ScenarioError(f"{field} must be > 0, got {value}")
-
-
-def _resolve(scenario: str | pathlib.Path) -> pathlib.Path:
-    path = pathlib.Path(scenario)
-    if path.exists():
-        return path
-    shipped = SCENARIO_DIR / f"{path.stem}.toml"
-    if shipped.exists():
-        return shipped
-    names = sorted(p.stem for p in SCENARIO_DIR.glob("*.toml"))
-    raise ScenarioError(f"scenario {str(scenario)!r} not found (a path, or one of {names})")
-
-
-def is_trial_file(path: pathlib.Path) -> bool:
-    """A trial scenario has a [trial] table."""
-    return "trial" in read_toml(path)
-
