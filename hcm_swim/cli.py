@@ -71,9 +71,7 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
         if name == "mechanism":
             p.add_argument("--no-cache", action="store_true", help="re-assemble instead of using the cache")
-            p.add_argument("--video", metavar="FILE.mp4", help="render the push, snap and release headless")
-            p.add_argument("--slow-motion", type=float, default=1.0, metavar="K", help="video at 1/K of real speed")
-            p.add_argument("--video-size", default="480x320", metavar="WxH", help="video frame size")
+            _add_video_options(p, "the push, snap and release")
         else:
             p.add_argument("--map", action="store_true",
                            help="also print the design maps of psi_l and U_barr L1/EI over theta and "
@@ -90,10 +88,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--out", metavar="DIR", help="write result.json and timeseries.npz into DIR")
     p.add_argument("--no-cache", action="store_true", help="re-assemble the clip instead of using the cache")
-    p.add_argument("--video", metavar="FILE.mp4", help="render the run headless into an mp4 (camera follows the fish)")
-    p.add_argument("--slow-motion", type=float, default=1.0, metavar="K",
-                   help="video at 1/K of real speed (e.g. 4 to watch the snaps)")
-    p.add_argument("--video-size", default="480x320", metavar="WxH", help="video frame size (default 480x320)")
+    _add_video_options(p, "the run (the camera follows the fish)")
     p.add_argument("--rerun", metavar="FILE.rrd", help="log the run for the rerun viewer (hcm-swim inspect reads it)")
     p.add_argument("--plot", metavar="DIR", help="write speed and tail-angle plots (PNG) into DIR")
     p.set_defaults(func=_trial)
@@ -113,6 +108,13 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.set_defaults(func=_inspect)
     return parser
+
+
+def _add_video_options(p: argparse.ArgumentParser, subject: str) -> None:
+    p.add_argument("--video", metavar="FILE.mp4", help=f"render {subject} headless into an mp4")
+    p.add_argument("--slow-motion", type=float, default=1.0, metavar="K",
+                   help="video at 1/K of real speed (e.g. 4 to watch the snaps)")
+    p.add_argument("--video-size", default="480x320", metavar="WxH", help="video frame size (default 480x320)")
 
 
 def _progress(label: str, total_s: float, quiet: bool):
