@@ -282,18 +282,24 @@ def _fmt(values) -> str:
     return " ".join(f"{float(v):.17g}" for v in np.ravel(values))
 
 
-def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.Element:
-    dt = resolution.timestep_s
-    tc = resolution.solref_timeconst_s
-    root = ET.Element("mujoco", model="hcm_clip")
+def mjcf_header(model_name: str, resolution: Resolution, gravity: bool) -> tuple[ET.Element, ET.Element]:
+    """The ``<mujoco>`` root of a ribbon model (discrete integrator, Newton, no contact: nothing in
+    these scenes can touch) and its worldbody with a light; returns (root, worldbody)."""
+    root = ET.Element("mujoco", model=model_name)
     ET.SubElement(root, "compiler", angle="radian")
-    option = ET.SubElement(root, "option", timestep=_fmt([dt]), integrator="discrete", solver="Newton",
-                           iterations=str(resolution.solver_iterations),
+    option = ET.SubElement(root, "option", timestep=_fmt([resolution.timestep_s]), integrator="discrete",
+                           solver="Newton", iterations=str(resolution.solver_iterations),
                            tolerance=_fmt([resolution.solver_tolerance]),
-                           gravity="0 0 -9.81" if options.gravity else "0 0 0")
-    ET.SubElement(option, "flag", contact="disable")  # nothing in the clip scene can touch
+                           gravity="0 0 -9.81" if gravity else "0 0 0")
+    ET.SubElement(option, "flag", contact="disable")
     world = ET.SubElement(root, "worldbody")
     ET.SubElement(world, "light", name="top", pos="0.05 -0.3 0.3", dir="0 1 -1")
+    return root, world
+
+
+def _clip_mjcf(geometry, material, resolution, options, polylines, beta) -> ET.Element:
+    tc = resolution.solref_timeconst_s
+    root, world = mjcf_header("hcm_clip", resolution, options.gravity)
     core = ET.SubElement(world, "body", name="core")
     ET.SubElement(core, "joint", name="core_rotation", type="hinge", axis="0 0 1")
     # The core is held by a stiff drive (a servo horn and its holder): its inertia only has to be

@@ -22,7 +22,8 @@ from typing import Callable
 import mujoco
 import numpy as np
 
-from hcm_swim.clip_model import Resolution, _add_rod, _fmt, first_bending_frequency_rad_s, flex_damping_for_loss_factor
+from hcm_swim.clip_model import (Resolution, _add_rod, _fmt, first_bending_frequency_rad_s,
+                                 flex_damping_for_loss_factor, mjcf_header)
 from hcm_swim.geometry import RibbonGeometry
 from hcm_swim.materials import Material
 
@@ -69,16 +70,7 @@ def build_strip_body(strip: StripDesign, material: Material, resolution: Resolut
                                width_m=strip.width_m, thickness_m=strip.thickness_m)
     beta = flex_damping_for_loss_factor(material.loss_factor, first_bending_frequency_rad_s(as_ribbon, material),
                                         strip.width_m, strip.thickness_m)
-    dt = resolution.timestep_s
-    root = ET.Element("mujoco", model="hcm_reference_strip")
-    ET.SubElement(root, "compiler", angle="radian")
-    option = ET.SubElement(root, "option", timestep=_fmt([dt]), integrator="discrete", solver="Newton",
-                           iterations=str(resolution.solver_iterations),
-                           tolerance=_fmt([resolution.solver_tolerance]),
-                           gravity="0 0 -9.81" if gravity else "0 0 0")
-    ET.SubElement(option, "flag", contact="disable")
-    world = ET.SubElement(root, "worldbody")
-    ET.SubElement(world, "light", name="top", pos="0.05 -0.3 0.3", dir="0 1 -1")
+    root, world = mjcf_header("hcm_reference_strip", resolution, gravity)
     core = ET.SubElement(world, "body", name="core")
     _add_rod(core, STRIP, points, strip.width_m, strip.thickness_m, material, beta, resolution.solref_timeconst_s,
              [0, 1, n - 1, n])
