@@ -17,16 +17,14 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
-import math
 import os
 import pathlib
 import sys
-import tempfile
 
 import mujoco
 import numpy as np
 
-from hcm_swim import stepping
+from hcm_swim import files, stepping
 from hcm_swim.clip_model import HALVES, ClipModel
 
 
@@ -190,9 +188,8 @@ def _save(path: pathlib.Path, states) -> None:
             "side": st.side, "psi_l_deg": st.psi_l_deg, "elastic_energy_j": st.elastic_energy_j,
             "rivet_gap_m": st.rivet_gap_m}))
     # Write to a temporary file and rename: a cache entry is complete or absent.
-    with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".npz", delete=False) as tmp:
+    with files.atomic_path(path) as tmp:
         np.savez(tmp, **arrays)
-    os.replace(tmp.name, path)
 
 
 def _load(path: pathlib.Path):
@@ -225,8 +222,4 @@ def export_mjcf(clip: ClipModel, states: tuple[AssembledState, AssembledState], 
     for name, st in (("assembled", states[0]), ("assembled_mirror", states[1])):
         mujoco.mj_setState(clip.model, scratch, st.state, mujoco.mjtState.mjSTATE_INTEGRATION)
         spec.add_key(name=name, qpos=scratch.qpos.tolist())
-    xml = spec.to_xml()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile("w", dir=path.parent, suffix=".xml", delete=False) as tmp:
-        tmp.write(xml)
-    os.replace(tmp.name, path)
+    files.write_bytes(path, spec.to_xml().encode())

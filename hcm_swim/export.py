@@ -13,6 +13,7 @@ import pathlib
 
 import mujoco
 
+from hcm_swim import files
 from hcm_swim.clip_model import ClipModel
 from hcm_swim.fish_model import FishModel
 
@@ -54,5 +55,4 @@ def export_fish(fish: FishModel, data: mujoco.MjData, folder: pathlib.Path) -> N
 
 
 def _write(path: pathlib.Path, text: str) -> None:
-    from hcm_swim.report import _atomic_write
-    _atomic_write(path, text.encode())
+    files.write_bytes(path, text.encode())

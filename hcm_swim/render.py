@@ -14,12 +14,11 @@ from __future__ import annotations
 import dataclasses
 import os
 import pathlib
-import tempfile
 
 import mujoco
 import numpy as np
 
-from hcm_swim.rerun_log import _file_mode
+from hcm_swim import files
 
 
 @dataclasses.dataclass(frozen=True)
@@ -103,16 +102,8 @@ class VideoRecorder:
             raise RuntimeError("no video frames were taken (the run was shorter than one frame)")
         mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
         path = pathlib.Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix or ".mp4")
-        os.close(fd)
-        try:
+        with files.atomic_path(path, suffix=path.suffix or ".mp4") as tmp:
             mediapy.write_video(tmp, np.stack(self.frames), fps=self.settings.fps)
-            os.chmod(tmp, _file_mode())
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
         return path
 
     def close(self) -> None:

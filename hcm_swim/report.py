@@ -9,15 +9,13 @@ from __future__ import annotations
 import io
 import json
 import math
-import os
 import pathlib
-import tempfile
 from typing import Any
 
 import mujoco
 import numpy as np
 
-from hcm_swim.rerun_log import _file_mode
+from hcm_swim import files
 from hcm_swim.swim import TrialResult
 from hcm_swim.trial_scenario import TrialScenario
 
@@ -108,26 +106,14 @@ def write_trial(folder: pathlib.Path, record: dict[str, Any], result: TrialResul
     np.savez(buffer, time_s=result.time_s, head_xy_m=result.head_xy_m, head_yaw_rad=result.head_yaw_rad,
              tail_angle_deg=result.tail_angle_deg, trailing_edge_m=result.trailing_edge_m,
              drive_signal=result.drive_signal)
-    _atomic_write(folder / "timeseries.npz", buffer.getvalue())
+    files.write_bytes(folder / "timeseries.npz", buffer.getvalue())
     write_json(folder / "result.json", record)
 
 
 def write_json(path: pathlib.Path, obj: Any) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    _atomic_write(path, (json.dumps(obj, indent=2) + "\n").encode())
+    files.write_bytes(path, (json.dumps(obj, indent=2) + "\n").encode())
 
 
-def _atomic_write(path: pathlib.Path, payload: bytes) -> None:
-    """Writes to a temporary name beside ``path`` and renames it: complete or absent."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(payload)
-        os.chmod(tmp, _file_mode())
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def _finite(obj: Any) -> Any:

@@ -15,12 +15,12 @@ The file is written to a temporary name and renamed when the run ends: complete 
 from __future__ import annotations
 
 import math
-import os
 import pathlib
-import tempfile
 
 import mujoco
 import numpy as np
+
+from hcm_swim import files
 
 SERIES = ("tail_angle_deg", "tail_angular_speed_deg_s", "forward_speed_m_s", "head_yaw_deg", "drive_signal",
           "fin_fluid_force_n")
@@ -36,9 +36,7 @@ class RerunLogger:
 
         self._rr = rr
         self.path = pathlib.Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        fd, self._tmp = tempfile.mkstemp(dir=self.path.parent, prefix=f".{self.path.stem}.", suffix=".rrd")
-        os.close(fd)
+        self._tmp = files.temp_beside(self.path, suffix=".rrd")
         self._rec = rr.RecordingStream(application)
         self._rec.save(self._tmp)
         self._interval = 1.0 / shape_rate_hz
@@ -75,8 +73,7 @@ class RerunLogger:
                              columns=rr.Scalars.columns(scalars=values))
         rec.flush()
         rec.disconnect()
-        os.chmod(self._tmp, _file_mode())
-        os.replace(self._tmp, self.path)
+        files.commit(self._tmp, self.path)
         return self.path
 
     def abort(self) -> None:
@@ -84,15 +81,7 @@ class RerunLogger:
         try:
             self._rec.disconnect()
         finally:
-            if os.path.exists(self._tmp):
-                os.unlink(self._tmp)
-
-
-def _file_mode() -> int:
-    """rw for everyone the umask allows (mkstemp creates files 0600)."""
-    umask = os.umask(0)
-    os.umask(umask)
-    return 0o666 & ~umask
+            files.discard(self._tmp)
 
 
 def trial_series(result, fin_force_n: np.ndarray) -> dict[str, np.ndarray]:
