@@ -77,8 +77,7 @@ def summarize(time_s: np.ndarray, head_xy_m: np.ndarray, head_yaw_rad: np.ndarra
     dt = float(np.median(np.diff(time_s)))
     per = max(1, round(1.0 / (frequency_hz * dt)))  # samples per period
     yaw = np.unwrap(head_yaw_rad)
-    track = moving_average(head_xy_m, per)  # track[i] averages samples i .. i + per - 1
-    t_track = time_s[: len(track)] + 0.5 * (per - 1) * dt
+    t_track, track = period_averaged_track(time_s, head_xy_m, frequency_hz)
     # Track points whose one-period average lies inside the window: centres from start + T/2 to
     # end - T/2, (periods - 1) periods apart. One period gives no speed (NaN, null in JSON).
     half = 0.5 / frequency_hz
@@ -141,6 +140,16 @@ def _swing_speed(t: np.ndarray, psi: np.ndarray) -> float | None:
     if i90 <= i10:
         return None
     return 0.8 * abs(swing) / (t[i90] - t[i10])
+
+
+def period_averaged_track(time_s: np.ndarray, head_xy_m: np.ndarray,
+                          frequency_hz: float) -> tuple[np.ndarray, np.ndarray]:
+    """The head's one-period moving-average track [m] and the times of its window centres [s]
+    (uniform sampling): the recoil averaged out."""
+    dt = float(np.median(np.diff(time_s)))
+    per = max(1, round(1.0 / (frequency_hz * dt)))
+    track = moving_average(head_xy_m, per)  # track[i] averages samples i .. i + per - 1
+    return time_s[: len(track)] + 0.5 * (per - 1) * dt, track
 
 
 def moving_average(x: np.ndarray, n: int) -> np.ndarray:

@@ -29,10 +29,7 @@ def _save(fig, path: pathlib.Path) -> pathlib.Path:
 
 def period_averaged_speed(time_s: np.ndarray, head_xy_m: np.ndarray, frequency_hz: float) -> tuple[np.ndarray, np.ndarray]:
     """Speed of the head's one-period moving-average track [m/s], at the window centres [s]."""
-    dt = float(np.median(np.diff(time_s)))
-    per = max(1, round(1.0 / (frequency_hz * dt)))
-    track = analysis.moving_average(head_xy_m, per)
-    t = time_s[: len(track)] + 0.5 * (per - 1) * dt
+    t, track = analysis.period_averaged_track(time_s, head_xy_m, frequency_hz)
     if len(t) < 2:
         return t, np.zeros(len(t))
     return t, np.linalg.norm(np.gradient(track, t, axis=0), axis=1)

@@ -154,14 +154,14 @@ def _run_trial(design, drive, settings, resolution, assembly, water, coefficient
     m = fish.model
     fluid_model = fluid.FluidModel(m, fish.panels, water, terms, lateral_body=fish.head_id,
                                    trailing_edge=fish.trailing_edge)
-    first_sign = _snapping_side(fish, data)
+    core_ends_y = float(data.ten_length[m.tendon("core_push").id])  # assembled position, where the drive starts
+    first_sign = _snapping_side(core_ends_y)
     a = design.actuator
     if isinstance(a, PneumaticActuator):
-        drv = PneumaticDrive(a, drive.pressure_pa, drive.frequency_hz, first_sign,
-                             rest_position_m=float(data.ten_length[m.tendon("core_push").id]))
+        drv = PneumaticDrive(a, drive.pressure_pa, drive.frequency_hz, first_sign, rest_position_m=core_ends_y)
     else:
         drv = ServoDrive(a, drive.servo_amplitude_rad, drive.frequency_hz, first_sign)
-        drv.angle_rad = math.asin(float(np.clip(data.ten_length[m.tendon("core_push").id] / a.horn_radius_m, -1, 1)))
+        drv.angle_rad = math.asin(float(np.clip(core_ends_y / a.horn_radius_m, -1, 1)))
     dt = m.opt.timestep
     steps = round(settings.duration_s / dt)
     n_rec = steps // settings.record_every + 1
@@ -200,10 +200,10 @@ def _run_trial(design, drive, settings, resolution, assembly, water, coefficient
                        time.perf_counter() - t_wall, stepping.warning_counts(data))
 
 
-def _snapping_side(fish: FishModel, data: mujoco.MjData) -> float:
-    """The push direction that snaps the assembled clip: away from the bulge (the kinks' side)."""
-    y = data.ten_length[fish.model.tendon("core_push").id]
-    return -math.copysign(1.0, y) if abs(y) > 1e-9 else 1.0
+def _snapping_side(core_ends_y_m: float) -> float:
+    """The push direction that snaps the assembled clip: away from the bulge, the side its core
+    ends (kinks) sit on (an unstressed body starts towards +y)."""
+    return -math.copysign(1.0, core_ends_y_m) if abs(core_ends_y_m) > 1e-9 else 1.0
 
 
 def _transfer_state(src_m: mujoco.MjModel, src_d: mujoco.MjData, dst_m: mujoco.MjModel,
