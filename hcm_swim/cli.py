@@ -14,8 +14,8 @@ import mujoco
 import numpy as np
 
 from hcm_swim.api import run_mechanism_scenario, run_trial_scenario, scenario_theory
-from hcm_swim.report import (REPRODUCE_SCENARIOS, format_reproduce, format_trial, reproduce_table, trial_record,
-                             write_json, write_trial)
+from hcm_swim.report import (REPRODUCE_SCENARIOS, format_reproduce, format_trial, json_safe, reproduce_table,
+                             trial_record, write_json, write_trial)
 from hcm_swim.trial_scenario import load_trial_scenario
 from hcm_swim.scenario import MechanismScenario, ScenarioError, load_scenario
 from hcm_swim import stepping
@@ -101,6 +101,24 @@ def _parser() -> argparse.ArgumentParser:
                    help="simulated time of every trial [s] (default: each scenario's)")
     p.add_argument("--plot", metavar="DIR", help="write the comparison plots (cf. Fig. 3C and Fig. 6) into DIR")
     p.set_defaults(func=_reproduce)
+    p = sub.add_parser("bench", help="run time against error, and the stability map",
+                       description="Runs a grid of settings (elements, timestep, solver, ribbon representation) "
+                                   "per scenario, measures each point's error against the scenario's cached "
+                                   "convergence reference and its wall time, marks the Pareto front, and maps "
+                                   "where the model stays stable (BENCHMARKS.md).")
+    p.add_argument("scenarios", nargs="*", metavar="SCENARIO",
+                   help="shipped scenario names (default: the four mechanism and three trial scenarios)")
+    p.add_argument("--quick", action="store_true",
+                   help="three settings per scenario and a small stability map (a few minutes)")
+    p.add_argument("--json", action="store_true", help="print one JSON object instead of tables")
+    p.add_argument("--out", metavar="FILE.json", help="also write the JSON report into FILE.json")
+    p.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="points run at once, one core each (default: the machine's cores, at most 2)")
+    p.add_argument("--no-stability", action="store_true", help="leave out the stability map")
+    p.add_argument("--stability-only", action="store_true", help="only the stability map")
+    p.add_argument("--regenerate-references", action="store_true",
+                   help="recompute the convergence references of the scenarios (slow) and stop")
+    p.set_defaults(func=_bench)
     p = sub.add_parser("inspect", help="what a rerun log (.rrd) holds",
                        description="Reads a log written with --rerun and prints its entities, time range "
                                    "and a summary of each series.")
@@ -207,6 +225,52 @@ def _reproduce(args) -> int:
 
 MAP_THETA_DEG = np.arange(-30.0, 31.0, 5.0)
 MAP_GAMMA_S = np.array([1.5, 2.0, 3.0, 4.0, 6.0, 8.0])
+
+
+def _bench(args) -> int:
+    import os
+
+    from hcm_swim import bench, convergence, stability
+
+    names = [pathlib.Path(n).stem for n in args.scenarios] or list(bench.BENCH_SCENARIOS)
+    for name in names:
+        if name not in bench.BENCH_SCENARIOS:
+            raise ScenarioError(f"bench: unknown scenario {name!r}; the benchmarked ones are "
+                                f"{', '.join(bench.BENCH_SCENARIOS)}")
+    if args.out:
+        _check_outputs(files=(args.out,))
+    jobs = args.jobs or min(2, os.cpu_count() or 1)
+    if jobs < 1:
+        raise ScenarioError(f"--jobs must be >= 1, got {jobs}")
+    quiet = args.json or not sys.stderr.isatty()
+
+    def progress(name, point, result) -> None:
+        if not quiet:
+            status = result["status"]
+            wall = result.get("measurement", {}).get("wall_s")
+            print(f"  {name} {point.label}: {status}" + (f" ({wall:.1f} s)" if wall else ""), file=sys.stderr)
+
+    if args.regenerate_references:
+        for name in names:
+            record = convergence.compute_reference(name)
+            print(f"{name}: reference {record['outputs']} in {record['wall_s']:.1f} s -> "
+                  f"{convergence.reference_path(name)}")
+        return 0
+    report: dict = {"quick": args.quick}
+    if not args.stability_only:
+        report = bench.bench(names, quick=args.quick, jobs=jobs, progress=progress)
+    if not args.no_stability:
+        report["stability"] = stability.stability_map(names, quick=args.quick, jobs=jobs, progress=progress)
+    if args.out:
+        write_json(pathlib.Path(args.out), report)
+    if args.json:
+        print(json.dumps(json_safe(report), indent=2))
+        return 0
+    if "scenarios" in report:
+        print(bench.format_report(report))
+    if "stability" in report:
+        print(stability.format_map(report["stability"]))
+    return 0
 
 
 def _inspect(args) -> int:

@@ -166,6 +166,19 @@ def strip_added_mass_kg(water: Water, span_m: float, length_m) -> np.ndarray:
     return water.density_kg_m3 * np.pi * span_m**2 / 4.0 * np.asarray(length_m, dtype=float)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b over the last axis (broadcasting); np.cross's axis handling costs more than the
+    arithmetic for these small arrays (a third of the fluid model's time, profiled)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def _norm(x: np.ndarray) -> np.ndarray:
+    """Euclidean norm over the last axis, keeping it (K, 1)."""
+    return np.sqrt(np.einsum("ki,ki->k", x, x))[:, None]
+
+
 def _angular_velocities(model: mujoco.MjModel, data: mujoco.MjData, bodies: np.ndarray) -> np.ndarray:
     """World angular velocity of each body [rad/s] (mjData.cvel holds it in its first three)."""
     return data.cvel[bodies, :3].copy()
@@ -280,6 +293,8 @@ class FluidModel:
         types = np.r_[model.jnt_type, mujoco.mjtJoint.mjJNT_SLIDE][self._chain_joints]
         simple = np.isin(types, (mujoco.mjtJoint.mjJNT_SLIDE, mujoco.mjtJoint.mjJNT_HINGE)).all()
         self._hinge = (types == mujoco.mjtJoint.mjJNT_HINGE) if simple else None
+        self._axes, self._anchors = np.zeros((model.njnt + 1, 3)), np.zeros((model.njnt + 1, 3))
+        self._qvel = np.zeros(model.nv + 1)  # qvel with a zero for the padding index
         if decoupled and terms.added_mass and not allow_decoupled_dofs:
             names = ", ".join(model.body(b).name or str(b) for b in decoupled[:3])
             raise ValueError(
@@ -304,10 +319,10 @@ class FluidModel:
             x = data.flexvert_xpos
             points[ribbon] = x[p.vertex[ribbon]]
             tangent = x[p.neighbours[ribbon, 1]] - x[p.neighbours[ribbon, 0]]
-            tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
+            tangent /= _norm(tangent)
             lateral = data.xmat[self.lateral_body].reshape(3, 3)[:, 1]
             n = lateral[None, :] - (tangent @ lateral)[:, None] * tangent
-            normals[ribbon] = n / np.linalg.norm(n, axis=1, keepdims=True)
+            normals[ribbon] = n / _norm(n)
         return points, normals
 
     def apply(self, data: mujoco.MjData) -> FluidForces:
@@ -320,13 +335,14 @@ class FluidModel:
         rho, nu = self.water.density_kg_m3, self.water.kinematic_viscosity_m2_s
         points, normals = self.points_and_normals(data)
         jac_c = self._chain_jacobians(data, points)  # (K, 3, C)
-        vel = np.einsum("kic,kc->ki", jac_c, np.r_[data.qvel, 0.0][self._chains])  # (K, 3)
+        self._qvel[:-1] = data.qvel
+        vel = np.einsum("kic,kc->ki", jac_c, self._qvel[self._chains])  # (K, 3)
         v_n = np.einsum("ki,ki->k", vel, normals)
         zero = np.zeros_like(vel)
         drag = -0.5 * rho * (p.drag_area_m2 * np.abs(v_n) * v_n)[:, None] * normals if terms.drag else zero
         if terms.friction:
             v_t = vel - v_n[:, None] * normals
-            speed_t = np.linalg.norm(v_t, axis=1)
+            speed_t = _norm(v_t)[:, 0]
             re = speed_t * p.friction_length_m / nu
             c_f = BLASIUS_COEFFICIENT / np.sqrt(np.maximum(re, 1.0))
             friction = -0.5 * rho * (c_f * p.wetted_area_m2 * speed_t)[:, None] * v_t
@@ -368,9 +384,10 @@ class FluidModel:
                 mujoco.mj_jac(self.model, data, self._jac[k], None, points[k], int(self.panels.body[k]))
             jac = np.concatenate([self._jac, np.zeros((len(self.panels), 3, 1))], axis=2)
             return np.take_along_axis(jac, self._chains[:, None, :], axis=2)
-        axes = np.r_[data.xaxis, np.zeros((1, 3))][self._chain_joints]  # (K, C, 3)
-        anchors = np.r_[data.xanchor, np.zeros((1, 3))][self._chain_joints]
-        columns = np.where(self._hinge[:, :, None], np.cross(axes, points[:, None, :] - anchors), axes)
+        self._axes[:-1], self._anchors[:-1] = data.xaxis, data.xanchor  # last row: padding, zero
+        axes = self._axes[self._chain_joints]  # (K, C, 3)
+        anchors = self._anchors[self._chain_joints]
+        columns = np.where(self._hinge[:, :, None], _cross(axes, points[:, None, :] - anchors), axes)
         return columns.transpose(0, 2, 1)
 
     def _trailing_edge_force(self, data: mujoco.MjData) -> np.ndarray:
@@ -399,22 +416,22 @@ class FluidModel:
         rigid = p.vertex < 0
         if rigid.any():
             omega = _angular_velocities(self.model, data, p.body[rigid])
-            rates[rigid] = np.cross(omega, normals[rigid])
+            rates[rigid] = _cross(omega, normals[rigid])
         ribbon = ~rigid
         if ribbon.any():
             x = data.flexvert_xpos
             chord = x[p.neighbours[ribbon, 1]] - x[p.neighbours[ribbon, 0]]
-            length = np.linalg.norm(chord, axis=1, keepdims=True)
+            length = _norm(chord)
             t = chord / length
             dchord = velocities[self._neighbour_panels[:, 1]] - velocities[self._neighbour_panels[:, 0]]
             t_dot = (dchord - t * np.einsum("ki,ki->k", t, dchord)[:, None]) / length
             r = data.xmat[self.lateral_body].reshape(3, 3)
             lateral = r[:, 1]
             omega_l = _angular_velocities(self.model, data, np.array([self.lateral_body]))[0]
-            l_dot = np.cross(omega_l, lateral)
+            l_dot = _cross(omega_l, lateral)
             tl = t @ lateral
             u = lateral[None, :] - tl[:, None] * t
             u_dot = (l_dot[None, :] - (t_dot @ lateral + t @ l_dot)[:, None] * t - tl[:, None] * t_dot)
             n = normals[ribbon]
-            rates[ribbon] = (u_dot - n * np.einsum("ki,ki->k", n, u_dot)[:, None]) / np.linalg.norm(u, axis=1, keepdims=True)
+            rates[ribbon] = (u_dot - n * np.einsum("ki,ki->k", n, u_dot)[:, None]) / _norm(u)
         return rates

@@ -180,9 +180,15 @@ def _snap(clip: ClipModel, start: AssembledState, settings: SnapSettings,
         meter.step("release")
         on_step(m, data)
     clip.set_core_ends_held(data, False)
+    # Let go: nothing drives the clip any more, so its energy must not grow.
+    watch = stepping.EnergyWatch("the free hold after release", meter.sync() + stepping.kinetic_energy_j(m, data))
+    kinetic_prev = None
     for _ in range(release_steps):
         meter.step("release")
         on_step(m, data)
+        if kinetic_prev is not None:  # the meter's energy is one step behind data.time
+            watch.check(m, meter.energy_j + kinetic_prev, meter.energy_time_s)
+        kinetic_prev = stepping.kinetic_energy_j(m, data)
     released = clip.mean_tip_angle_deg(data)
     return {"t": np.asarray(times), "psi": np.asarray(psis), "push": np.asarray(pushes),
             "energy": energy, "psi_released": released}

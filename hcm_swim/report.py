@@ -50,7 +50,7 @@ def trial_record(scenario: TrialScenario, result: TrialResult) -> dict[str, Any]
         "mujoco_version": mujoco.__version__,
         "scenario": scenario.raw,
     }
-    return _finite(record)
+    return json_safe(record)
 
 
 def reproduce_table(records: list[dict[str, Any]]) -> dict[str, Any]:
@@ -111,19 +111,18 @@ def write_trial(folder: pathlib.Path, record: dict[str, Any], result: TrialResul
 
 
 def write_json(path: pathlib.Path, obj: Any) -> None:
-    files.write_bytes(path, (json.dumps(obj, indent=2) + "\n").encode())
+    files.write_bytes(path, (json.dumps(json_safe(obj), indent=2) + "\n").encode())
 
 
-
-
-def _finite(obj: Any) -> Any:
-    """JSON has no inf or nan: they become None."""
+def json_safe(obj: Any) -> Any:
+    """JSON has no inf or nan: they become None (e.g. the error of a snap time where only one of
+    two runs snapped)."""
     if isinstance(obj, float) and not math.isfinite(obj):
         return None
     if isinstance(obj, dict):
-        return {k: _finite(v) for k, v in obj.items()}
+        return {k: json_safe(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
-        return [_finite(v) for v in obj]
+        return [json_safe(v) for v in obj]
     return obj
 
 

@@ -5,7 +5,9 @@ A mechanism scenario has the sections
     [clip]      theta_deg, gamma_s, total_length_mm, width_mm, thickness_mm, material, tip_joint,
                 rivet_mass_g, rivet_inertia_kg_m2
     [material]  optional overrides of the named material: young_pa, density_kg_m3, poisson, loss_factor
-    [sim]       elements, timestep_s, solver_iterations, solver_tolerance
+    [sim]       elements, timestep_s, solver_iterations, solver_tolerance, constraint_timeconst_s
+    [reference] the same keys: the fine settings of the convergence reference (``hcm-swim bench``);
+                keys left out keep their [sim] value
     [assembly]  closing_time_s, settle_time_s, settle_damping_s, imperfection_fraction, max_gap_fraction
     [snap]      push_speed_m_s, max_push_m, settle_time_s, release_time_s
 
@@ -41,6 +43,7 @@ _SECTIONS = {
     "clip": _CLIP_KEYS,
     "material": _MATERIAL_KEYS,
     "sim": {f.name: f.type for f in dataclasses.fields(Resolution)},
+    "reference": {f.name: f.type for f in dataclasses.fields(Resolution)},
     "assembly": {f.name: float for f in dataclasses.fields(AssemblySettings)},
     "snap": {f.name: float for f in dataclasses.fields(SnapSettings)},
 }

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import contextlib
+import math
+import weakref
 from typing import Iterator
 
 import mujoco
@@ -10,7 +12,15 @@ import numpy as np
 
 
 class SimulationDiverged(RuntimeError):
-    """The state became non-finite or MuJoCo flagged instability."""
+    """The state became non-finite, ran away, or MuJoCo flagged instability.
+
+    Attributes: ``time_s`` (start of the failing step), ``cause`` (what was seen), ``where`` (the
+    body of the offending DOF, when known).
+    """
+
+    def __init__(self, message: str, time_s: float = math.nan, cause: str = "", where: str = ""):
+        super().__init__(message)
+        self.time_s, self.cause, self.where = time_s, cause, where
 
 
 _FATAL_WARNINGS = (
@@ -18,6 +28,14 @@ _FATAL_WARNINGS = (
     mujoco.mjtWarning.mjWARN_BADQVEL,
     mujoco.mjtWarning.mjWARN_BADQPOS,
 )
+
+# A point of these models moving faster than this has run away [m/s]. The fastest physical motion
+# here is the steel clip's tip at the paper's ~14e3 deg/s over its ~87 mm arm (~21 m/s, Fig. 1F);
+# swimming is ~1 m/s. A diverging implicit step inflates velocities by orders of magnitude within a
+# few steps, long before MuJoCo's own 1e10 bound (mjWARN_BADQVEL) trips.
+RUNAWAY_SPEED_M_S = 100.0
+
+_slide_dofs: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # model -> slide DOFs
 
 
 def step(model: mujoco.MjModel, data: mujoco.MjData, phase: str) -> None:
@@ -34,13 +52,74 @@ def step2(model: mujoco.MjModel, data: mujoco.MjData, phase: str, time_s: float)
 
 
 def check(model: mujoco.MjModel, data: mujoco.MjData, phase: str, time_s: float) -> None:
-    """Raises SimulationDiverged if the step that started at ``time_s`` went bad."""
+    """Raises SimulationDiverged if the step that started at ``time_s`` went bad: a fatal MuJoCo
+    warning (bad qacc/qvel/qpos, with the DOF MuJoCo names), a non-finite state, or a sliding
+    DOF (a ribbon vertex, the head) faster than RUNAWAY_SPEED_M_S."""
     bad = [w for w in _FATAL_WARNINGS if data.warning[w].number]
-    if bad or not np.isfinite(data.qpos).all():
-        names = ", ".join(mujoco.mjtWarning(w).name for w in bad) or "non-finite qpos"
-        raise SimulationDiverged(
-            f"simulation diverged during {phase} at t = {time_s:.4f} s ({names}); "
-            f"hint: halve sim.timestep_s (now {model.opt.timestep:g} s) or raise sim.solver_iterations")
+    cause, dof = "", -1
+    if bad:
+        cause = ", ".join(mujoco.mjtWarning(w).name for w in bad)
+        dof = int(data.warning[bad[0]].lastinfo)
+    elif not (np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()):
+        cause = "non-finite state"
+        dof = int(np.flatnonzero(~np.isfinite(data.qvel))[0]) if not np.isfinite(data.qvel).all() else -1
+    else:
+        slides = _slides(model)
+        if slides.size:
+            speeds = np.abs(data.qvel[slides])
+            k = int(np.argmax(speeds))
+            if speeds[k] > RUNAWAY_SPEED_M_S:
+                cause = f"runaway velocity {speeds[k]:.3g} m/s > {RUNAWAY_SPEED_M_S:g} m/s"
+                dof = int(slides[k])
+    if not cause:
+        return
+    where = ""
+    if 0 <= dof < model.nv:
+        body = model.body(int(model.dof_bodyid[dof]))
+        where = body.name or f"body {body.id}"
+    raise SimulationDiverged(
+        f"simulation diverged during {phase} at t = {time_s:.4f} s ({cause}"
+        f"{' at ' + where if where else ''}); likely cause: the timestep "
+        f"({model.opt.timestep * 1e3:g} ms) is too large for the stiffest element or constraint; "
+        "hint: halve sim.timestep_s, or use fewer sim.elements (longer, softer elements) or a larger "
+        "clip.rivet_inertia_kg_m2",
+        time_s, cause, where)
+
+
+def kinetic_energy_j(model: mujoco.MjModel, data: mujoco.MjData) -> float:
+    """0.5 v^T M v of the current state [J] (positions of this step's mj_step / mj_forward)."""
+    mv = np.empty(model.nv)
+    mujoco.mj_mulM(model, data, mv, data.qvel)
+    return 0.5 * float(data.qvel @ mv)
+
+
+class EnergyWatch:
+    """Stops a phase without input (no drive, no external work) whose energy grows.
+
+    The energy (elastic + kinetic) of an unforced, damped system can only fall; the discrete
+    integrator and the soft equality constraints add round-off and a small constraint energy, so
+    growth beyond ``tolerance`` of the energy at the phase's start, plus ``floor_j``, is divergence.
+    """
+
+    def __init__(self, phase: str, start_energy_j: float, tolerance: float = 0.05, floor_j: float = 1e-6):
+        self.phase, self.limit_j = phase, start_energy_j * (1.0 + tolerance) + floor_j
+        self.start_j = start_energy_j
+
+    def check(self, model: mujoco.MjModel, energy_j: float, time_s: float) -> None:
+        if not energy_j <= self.limit_j:
+            raise SimulationDiverged(
+                f"simulation diverged during {self.phase} at t = {time_s:.4f} s (energy grew without input: "
+                f"{energy_j * 1e3:.4g} mJ from {self.start_j * 1e3:.4g} mJ); likely cause: the timestep "
+                f"({model.opt.timestep * 1e3:g} ms) is too large for the stiffest element or constraint; "
+                "hint: halve sim.timestep_s", time_s, "energy grew without input")
+
+
+def _slides(model: mujoco.MjModel) -> np.ndarray:
+    """Indices of the model's sliding DOFs (translations, in m/s), cached per model."""
+    slides = _slide_dofs.get(model)
+    if slides is None:
+        slides = _slide_dofs[model] = np.flatnonzero(model.jnt_type[model.dof_jntid] == mujoco.mjtJoint.mjJNT_SLIDE)
+    return slides
 
 
 def warning_counts(data: mujoco.MjData) -> dict[str, int]:

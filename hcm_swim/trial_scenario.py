@@ -14,7 +14,8 @@ A trial scenario (``scenarios/fig3_pneumatic_hcm.toml``: what is done with it):
     [trial]     fish, duration_s, transient_s, tethered, record_every, mirror
     [drive]     frequency_hz, pressure_kpa (pneumatic), servo_amplitude_deg (servo)
     [paper]     speed_bl_s, speed_cm_s, tail_peak_angular_speed_deg_s (for the comparison only)
-    [sim]       elements, timestep_s, solver_iterations, solver_tolerance
+    [sim]       elements, timestep_s, solver_iterations, solver_tolerance, constraint_timeconst_s
+    [reference] the convergence reference's settings (the [sim] keys; ``hcm-swim bench``)
     [assembly]  as in a mechanism scenario
     [water]     density_kg_m3, kinematic_viscosity_m2_s
     [fluid]     the coefficients (fish_model.FluidCoefficients) and the switches drag, friction,
@@ -65,6 +66,7 @@ _TRIAL_SECTIONS: dict[str, dict[str, Any]] = {
     "paper": {"speed_bl_s": float, "speed_cm_s": float, "tail_peak_angular_speed_deg_s": float,
               "source": str},
     "sim": {f.name: f.type for f in dataclasses.fields(Resolution)},
+    "reference": {f.name: f.type for f in dataclasses.fields(Resolution)},
     "assembly": {f.name: float for f in dataclasses.fields(AssemblySettings)},
     "water": {f.name: float for f in dataclasses.fields(fluid.Water)},
     "fluid": {**{f.name: float for f in dataclasses.fields(FluidCoefficients)},

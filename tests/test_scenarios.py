@@ -107,9 +107,12 @@ def test_cli_theory_design_map(capsys):
 
 def test_divergence_is_one_clear_error(capsys):
     # A 10 ms step is far too coarse for the servo body's clip: the run must stop with one line that
-    # names the phase, the time and a remedy, not return numbers.
+    # names the phase, the time, what was seen and where, the likely cause and a remedy, not return
+    # numbers. (It runs away at t = 0.32 s, caught by the speed bound before MuJoCo's bad-qacc.)
     assert main(["mechanism", "hcm_servo_body", "--set", "sim.timestep_s=0.01", "--no-cache"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1
     assert err[0].startswith("hcm-swim: error: simulation diverged during assembly at t = ")
-    assert err[0].endswith("(mjWARN_BADQACC); hint: halve sim.timestep_s (now 0.01 s) or raise sim.solver_iterations")
+    assert "(runaway velocity" in err[0] and " at arm_" in err[0]
+    assert "likely cause: the timestep (10 ms) is too large" in err[0]
+    assert "hint: halve sim.timestep_s" in err[0]

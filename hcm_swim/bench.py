@@ -1,0 +1,231 @@
+"""Run time against error: a grid of settings per scenario, measured against its convergence
+reference, with the Pareto front and the fastest setting inside the error band (``hcm-swim bench``).
+
+A grid point is a set of ``sim.*`` overrides (element count, timestep, solver iterations and
+tolerance) and a ribbon representation (the default discrete elastic rod; for the mechanism, the
+2D shell of ``shell_clip.py`` as well). Each point's error is the largest relative error of the
+scenario's outputs (``convergence.OUTPUTS``) against the cached reference; its cost is its wall
+time. Points run in separate processes (``jobs`` at a time, one core each: MuJoCo steps on one
+thread), so each is timed as a single-core run.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import dataclasses
+import math
+import os
+from typing import Any, Callable, Iterable
+
+from hcm_swim import convergence
+from hcm_swim.convergence import Measurement
+from hcm_swim.scenario import ScenarioError
+from hcm_swim.stepping import SimulationDiverged
+
+ERROR_BAND = 0.02  # the issue's band: a setting is acceptable within 2 % of the reference on every output
+BENCH_SCENARIOS = ("hcm_pneumatic_body", "hcm_servo_body", "snap_plastic", "snap_steel",
+                   "fig3_pneumatic_hcm", "fig3_pneumatic_reference", "fig4_servo")
+
+
+@dataclasses.dataclass(frozen=True)
+class Point:
+    """One setting of the grid: a label, its ``sim.*`` overrides and the representation."""
+
+    label: str
+    overrides: tuple[str, ...] = ()
+    representation: str = "rod"
+
+
+def grid(name: str, quick: bool = False) -> list[Point]:
+    """The settings to measure for a scenario, around its defaults ([sim]).
+
+    Full: element count {24, default, 1.5 x default} x timestep {2 dt, dt, dt / 2} (at the default
+    elements; the other counts at dt), solver iterations {10, 100} and tolerance 1e-6 at the
+    defaults, the shell ribbon (mechanism), and the reference settings themselves (timed in the
+    same run). Quick: the defaults, 24 elements and 2 dt.
+    """
+    scenario = convergence._load(name, ())
+    r = scenario.resolution
+    dt, n = r.timestep_s, r.elements
+    points = [Point("default")]
+    if n != 24:
+        points.append(Point("elements=24", ("sim.elements=24",)))
+    if 2 * dt <= 0.01:
+        points.append(Point(f"dt={2 * dt * 1e3:g}ms", (f"sim.timestep_s={2 * dt!r}",)))
+    if quick:
+        return points
+    finer_n = 2 * round(0.75 * n)
+    points += [
+        Point(f"elements={finer_n}", (f"sim.elements={finer_n}",)),
+        Point(f"dt={dt / 2 * 1e3:g}ms", (f"sim.timestep_s={dt / 2!r}",)),
+        Point(f"elements=24,dt={2 * dt * 1e3:g}ms", ("sim.elements=24", f"sim.timestep_s={2 * dt!r}")),
+        Point("iterations=10", ("sim.solver_iterations=10",)),
+        Point("iterations=100", ("sim.solver_iterations=100",)),
+        Point("tolerance=1e-6", ("sim.solver_tolerance=1e-06",)),
+    ]
+    if convergence.scenario_kind(name) == "mechanism":
+        points.append(Point("shell", (), "shell"))
+    points.append(Point("reference", convergence.reference_overrides(name)))
+    return points
+
+
+def _run_point(name: str, point: Point) -> dict[str, Any]:
+    """Measures one point (in a worker process); failures become a status, not an exception."""
+    try:
+        m = convergence.measure(name, point.overrides, point.representation)
+        return {"status": "ok", "measurement": m.to_dict()}
+    except SimulationDiverged as err:
+        return {"status": "diverged", "message": str(err), "time_s": err.time_s}
+    except (ScenarioError, ValueError, RuntimeError, ImportError) as err:
+        return {"status": "failed", "message": f"{type(err).__name__}: {err}"}
+
+
+def _worker_init() -> None:
+    # One core per point: keep numpy's BLAS single-threaded (MuJoCo steps on one thread).
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ[var] = "1"
+
+
+def run_points(tasks: list[tuple[str, Point]], jobs: int = 1,
+               progress: Callable[[str, Point, dict], None] | None = None) -> list[dict[str, Any]]:
+    """Runs ``(scenario, point)`` tasks, ``jobs`` at a time; results in task order."""
+    results: list[dict[str, Any] | None] = [None] * len(tasks)
+    if jobs <= 1:
+        for i, (name, point) in enumerate(tasks):
+            results[i] = _run_point(name, point)
+            if progress:
+                progress(name, point, results[i])
+        return results  # type: ignore[return-value]
+    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, initializer=_worker_init) as pool:
+        futures = {pool.submit(_run_point, name, point): i for i, (name, point) in enumerate(tasks)}
+        for future in concurrent.futures.as_completed(futures):
+            i = futures[future]
+            results[i] = future.result()
+            if progress:
+                progress(tasks[i][0], tasks[i][1], results[i])
+    return results  # type: ignore[return-value]
+
+
+def pareto_front(points: list[dict[str, Any]]) -> None:
+    """Marks ``pareto`` on the measured points that no other point beats on both wall time and
+    error (the reference settings included)."""
+    ok = [p for p in points if p["status"] == "ok" and p["max_rel_error"] is not None]
+    for p in points:
+        p["pareto"] = p in ok and not any(
+            q is not p and q["wall_s"] <= p["wall_s"] and q["max_rel_error"] <= p["max_rel_error"]
+            and (q["wall_s"] < p["wall_s"] or q["max_rel_error"] < p["max_rel_error"]) for q in ok)
+
+
+def scenario_report(name: str, points: list[Point], results: list[dict[str, Any]],
+                    reference: dict[str, Any]) -> dict[str, Any]:
+    """The JSON of one scenario: every point with its errors, the front, the defaults' figures."""
+    rows = []
+    for point, result in zip(points, results):
+        row: dict[str, Any] = {"label": point.label, "overrides": list(point.overrides),
+                               "representation": point.representation, "status": result["status"]}
+        if result["status"] == "ok":
+            m = result["measurement"]
+            errors = convergence.relative_errors(m["outputs"], reference["outputs"])
+            if point.representation == "shell":  # no snap experiment: psi_l only
+                errors = {k: v for k, v in errors.items() if m["outputs"].get(k) is not None}
+            worst = max(errors.values()) if errors else None
+            row.update(settings=m["settings"], outputs=m["outputs"], rel_error=errors, max_rel_error=worst,
+                       wall_s=m["wall_s"], sim_s=m["sim_s"], realtime_factor=m["realtime_factor"],
+                       within_band=worst is not None and worst <= ERROR_BAND,
+                       outputs_compared=sorted(errors))
+        else:
+            row.update(message=result["message"], max_rel_error=None)
+        rows.append(row)
+    pareto_front(rows)
+    default = rows[0]
+    full = [r for r in rows if r["status"] == "ok" and r["representation"] == "rod"]
+    within = [r for r in full if r["within_band"]]
+    fastest = min(within, key=lambda r: r["wall_s"]) if within else None
+    ref_row = next((r for r in rows if r["label"] == "reference" and r["status"] == "ok"), None)
+    reference_wall = ref_row["wall_s"] if ref_row else reference["wall_s"]
+    out = {
+        "scenario": name,
+        "kind": reference["kind"],
+        "outputs": list(convergence.OUTPUTS[reference["kind"]]),
+        "error_band": ERROR_BAND,
+        "reference": {k: reference[k] for k in ("settings", "outputs", "wall_s", "mujoco_version", "created")},
+        "reference_stale_code": reference.get("stale_code", False),
+        "reference_wall_s": reference_wall,
+        "reference_wall_source": "this run" if ref_row else "cached reference",
+        "default_settings": default.get("settings"),
+        "default_outputs": default.get("outputs"),
+        "default_rel_error": default.get("rel_error"),
+        "default_max_rel_error": default.get("max_rel_error"),
+        "default_wall_s": default.get("wall_s"),
+        "default_realtime_factor": default.get("realtime_factor"),
+        "default_speedup_vs_reference": (reference_wall / default["wall_s"]) if default.get("wall_s") else None,
+        "default_within_band": default.get("within_band", False),
+        "fastest_within_band": fastest["label"] if fastest else None,
+        "points": rows,
+    }
+    if ref_row:
+        # The same settings as the cached reference: the outputs must agree (determinism check).
+        out["reference_rerun_max_rel_error"] = ref_row["max_rel_error"]
+    return out
+
+
+def bench(names: Iterable[str] = BENCH_SCENARIOS, quick: bool = False, jobs: int = 1,
+          progress: Callable[[str, Point, dict], None] | None = None) -> dict[str, Any]:
+    """Benchmarks the scenarios against their cached references (``convergence.load_reference``
+    raises ReferenceError first if one is missing or stale)."""
+    names = [n for n in names]
+    references = {name: convergence.load_reference(name) for name in names}
+    plan = {name: grid(name, quick) for name in names}
+    tasks = [(name, point) for name in names for point in plan[name]]
+    results = run_points(tasks, jobs, progress)
+    reports, k = [], 0
+    for name in names:
+        n = len(plan[name])
+        reports.append(scenario_report(name, plan[name], results[k:k + n], references[name]))
+        k += n
+    return {"quick": quick, "jobs": jobs, "error_band": ERROR_BAND, "scenarios": reports}
+
+
+def format_report(report: dict[str, Any]) -> str:
+    """Plain-text tables of a bench report."""
+    lines = []
+    for s in report["scenarios"]:
+        ref = s["reference"]
+        lines.append(f"{s['scenario']} ({s['kind']}): reference {_outputs(ref['outputs'])}, "
+                     f"{s['reference_wall_s']:.1f} s wall ({s['reference_wall_source']})"
+                     + ("  [code changed since the reference]" if s["reference_stale_code"] else ""))
+        lines.append(f"  {'setting':<26}{'wall [s]':>9}{'RTF':>8}{'max err':>9}  outputs")
+        for p in s["points"]:
+            if p["status"] != "ok":
+                lines.append(f"  {p['label']:<26}{p['status']}: {p['message'][:90]}")
+                continue
+            mark = ("*" if p["pareto"] else " ") + ("<" if p["within_band"] else " ")
+            lines.append(f"  {p['label']:<26}{p['wall_s']:>9.1f}{p['realtime_factor']:>8.2f}"
+                         f"{_pct(p['max_rel_error']):>9}{mark} {_outputs(p['outputs'])}")
+        if s.get("default_wall_s"):
+            lines.append(f"  defaults: error {_pct(s['default_max_rel_error'])}, real-time factor "
+                         f"{s['default_realtime_factor']:.2f}, {s['default_speedup_vs_reference']:.1f}x faster than "
+                         f"the reference; fastest within {ERROR_BAND:.0%}: {s['fastest_within_band']}")
+        lines.append("")
+    lines.append("* Pareto front (no point is both faster and more accurate); < within the error band")
+    return "\n".join(lines)
+
+
+def _pct(value: float | None) -> str:
+    if value is None:
+        return "-"
+    return "inf" if math.isinf(value) else f"{100 * value:.1f}%"
+
+
+def _outputs(outputs: dict[str, Any]) -> str:
+    parts = []
+    for key, value in outputs.items():
+        if value is None:
+            parts.append(f"{key}=-")
+        elif key.endswith("_m_s"):
+            parts.append(f"{key[:-4]}={100 * value:.2f} cm/s")
+        elif key.endswith("_s"):
+            parts.append(f"{key[:-2]}={1e3 * value:.1f} ms")
+        else:
+            parts.append(f"{key}={value:.2f}")
+    return " ".join(parts)

@@ -1,0 +1,238 @@
+"""The outputs that matter, measured at given settings, and the cached convergence references.
+
+What is compared (``OUTPUTS``): a mechanism scenario's assembled tip angle psi_l and its snap time;
+a trial's steady speed and tail-angle amplitude. A *measurement* runs a shipped scenario with
+``sim.*`` overrides and times it; a *reference* is the measurement at the scenario's
+``[reference]`` settings (fine mesh, small timestep, tight solver), kept in
+``benchmarks/references/<scenario>.json`` with its settings, the MuJoCo version, a digest of the
+scenario's physics and of the simulator's sources. References are made only on purpose
+(``hcm-swim bench SCENARIO --regenerate-references``); a stale one is reported, never silently
+recomputed.
+
+Timing: a mechanism measurement runs from scratch (assembly, not from the cache, plus the snap
+experiment); a trial measurement assembles its clip first (once, outside the clock: a user runs
+many trials of one assembled fish) and times ``run_trial`` itself, model building included.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime
+import hashlib
+import json
+import math
+import pathlib
+import sys
+import time
+from typing import Any
+
+import mujoco
+
+from hcm_swim import files
+from hcm_swim.scenario import ScenarioError, load_scenario, read_toml, resolve_path
+
+REFERENCE_DIR = pathlib.Path(__file__).resolve().parent.parent / "benchmarks" / "references"
+
+OUTPUTS = {
+    "mechanism": ("psi_l_deg", "snap_time_s"),
+    "trial": ("speed_m_s", "tail_angle_amplitude_deg"),
+}
+REPRESENTATIONS = ("rod", "shell")
+
+
+class ReferenceError(RuntimeError):
+    """A convergence reference is missing or was made for other settings, code or MuJoCo."""
+
+
+@dataclasses.dataclass
+class Measurement:
+    """One run of a scenario at some settings: its outputs and its cost.
+
+    Attributes:
+      settings: the resolved [sim] values and the ribbon representation.
+      outputs: ``OUTPUTS[kind]`` -> value (SI, degrees for angles); None where not produced (no
+        snap; the shell representation has no snap experiment).
+      wall_s: wall-clock time [s]; sim_s: simulated time [s].
+    """
+
+    scenario: str
+    kind: str
+    overrides: tuple[str, ...]
+    settings: dict[str, Any]
+    outputs: dict[str, float | None]
+    wall_s: float
+    sim_s: float
+
+    @property
+    def realtime_factor(self) -> float:
+        """Simulated seconds per wall second."""
+        return self.sim_s / self.wall_s if self.wall_s > 0 else math.inf
+
+    def to_dict(self) -> dict[str, Any]:
+        out = dataclasses.asdict(self)
+        out["overrides"] = list(self.overrides)
+        out["realtime_factor"] = self.realtime_factor
+        return out
+
+
+def scenario_kind(name: str) -> str:
+    """'trial' or 'mechanism' (a scenario with a [trial] table is a trial)."""
+    return "trial" if "trial" in read_toml(resolve_path(name)) else "mechanism"
+
+
+def sim_overrides(table: dict[str, Any]) -> tuple[str, ...]:
+    """``sim.key=value`` overrides from a table of Resolution values."""
+    return tuple(f"sim.{k}={v!r}" if isinstance(v, str) else f"sim.{k}={v}" for k, v in sorted(table.items()))
+
+
+def reference_overrides(name: str) -> tuple[str, ...]:
+    """The scenario's [reference] table as ``sim.*`` overrides."""
+    table = _load(name, ()).raw.get("reference")
+    if not table:
+        raise ScenarioError(f"scenario {name!r} has no [reference] table (the convergence reference's "
+                            "settings: elements, timestep_s, solver_iterations, solver_tolerance)")
+    return sim_overrides(table)
+
+
+def measure(name: str, overrides: tuple[str, ...] | list[str] = (), representation: str = "rod") -> Measurement:
+    """Runs scenario ``name`` with ``overrides`` and measures its outputs and wall time."""
+    overrides = tuple(overrides)
+    if representation not in REPRESENTATIONS:
+        raise ScenarioError(f"representation must be one of {REPRESENTATIONS}, got {representation!r}")
+    scenario = _load(name, overrides)
+    kind = "trial" if hasattr(scenario, "settings") else "mechanism"
+    settings = {**dataclasses.asdict(scenario.resolution), "representation": representation}
+    if kind == "trial":
+        if representation != "rod":
+            raise ScenarioError("the fish trials have the rod representation only")
+        return _measure_trial(scenario, overrides, settings)
+    return _measure_mechanism(scenario, overrides, settings, representation)
+
+
+def _load(name, overrides):
+    from hcm_swim.trial_scenario import load_trial_scenario
+
+    if scenario_kind(name) == "trial":
+        return load_trial_scenario(name, overrides)
+    return load_scenario(name, overrides)
+
+
+def _measure_mechanism(scenario, overrides, settings, representation) -> Measurement:
+    if representation == "shell":
+        from hcm_swim.shell_clip import assemble_shell_clip
+
+        t0 = time.perf_counter()
+        shell = assemble_shell_clip(scenario.geometry, scenario.material, scenario.resolution, scenario.assembly)
+        wall = time.perf_counter() - t0
+        outputs = {"psi_l_deg": shell.psi_l_deg, "snap_time_s": None}
+        return Measurement(scenario.name, "mechanism", overrides, settings, outputs, wall, shell.sim_time_s)
+    from hcm_swim.mechanism import run_mechanism
+
+    result = run_mechanism(scenario.geometry, scenario.material, scenario.resolution, scenario.options,
+                           scenario.assembly, scenario.snap, use_cache=False)
+    summary = result.summary()
+    outputs = {"psi_l_deg": result.psi_l_deg, "snap_time_s": summary["snap_time_s"]}
+    a = scenario.assembly
+    # Simulated: both assembled states (closing + settling each), the push, and the release.
+    push_s = float(result.time_s[-1] - result.time_s[0]) if result.time_s.size else 0.0
+    sim_s = 2 * (a.closing_time_s + a.settle_time_s) + push_s + 2 * scenario.snap.release_time_s
+    return Measurement(scenario.name, "mechanism", overrides, settings, outputs, result.wall_time_s, sim_s)
+
+
+def _measure_trial(scenario, overrides, settings) -> Measurement:
+    from hcm_swim import swim
+
+    # Assemble (or load) the clip outside the clock: the cost of a trial is the trial.
+    swim.prepare(scenario.design, scenario.resolution, scenario.assembly, water=scenario.water,
+                 coefficients=scenario.coefficients)
+    t0 = time.perf_counter()
+    result = swim.run_trial(scenario.design, scenario.drive, scenario.settings, scenario.resolution,
+                            scenario.assembly, scenario.water, scenario.coefficients, scenario.terms)
+    wall = time.perf_counter() - t0
+    s = result.summary
+    outputs = {"speed_m_s": s.speed_m_s, "tail_angle_amplitude_deg": s.tail_angle_amplitude_deg}
+    return Measurement(scenario.name, "trial", overrides, settings, outputs, wall, scenario.settings.duration_s)
+
+
+def relative_errors(outputs: dict[str, float | None], reference: dict[str, float | None]) -> dict[str, float | None]:
+    """|x - x_ref| / |x_ref| per output; 0 where both are None (neither snapped), inf where only
+    one is, None where the measurement does not produce the output at all (``not_measured``)."""
+    errors = {}
+    for key, ref in reference.items():
+        value = outputs.get(key)
+        if value is None and ref is None:
+            errors[key] = 0.0
+        elif value is None or ref is None:
+            errors[key] = math.inf
+        else:
+            errors[key] = abs(value - ref) / abs(ref) if ref != 0 else (0.0 if value == 0 else math.inf)
+    return errors
+
+
+def physics_digest(name: str) -> str:
+    """Hash of the scenario's resolved tables that decide its physics (all but [sim], [reference],
+    [paper] and comments); for a trial, the fish file's tables are merged in."""
+    scenario = _load(name, ())
+    tables = {k: v for k, v in scenario.raw.items() if k not in ("sim", "reference", "paper")}
+    return hashlib.sha256(json.dumps(tables, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def code_digest() -> str:
+    """Hash of the simulator's sources (the package's .py files, this one aside)."""
+    digest = hashlib.sha256()
+    for path in sorted(pathlib.Path(__file__).parent.glob("*.py")):
+        if path.name not in ("convergence.py", "bench.py", "cli.py", "stability.py", "plots.py", "render.py",
+                             "rerun_log.py", "report.py"):
+            digest.update(path.name.encode() + path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def reference_path(name: str) -> pathlib.Path:
+    return REFERENCE_DIR / f"{pathlib.Path(name).stem}.json"
+
+
+def compute_reference(name: str) -> dict[str, Any]:
+    """Runs the scenario at its [reference] settings and writes the reference file (atomically)."""
+    name = pathlib.Path(name).stem
+    measurement = measure(name, reference_overrides(name))
+    record = {
+        "scenario": name,
+        "kind": measurement.kind,
+        "settings": measurement.settings,
+        "overrides": list(measurement.overrides),
+        "outputs": measurement.outputs,
+        "wall_s": measurement.wall_s,
+        "sim_s": measurement.sim_s,
+        "mujoco_version": mujoco.__version__,
+        "python": sys.version.split()[0],
+        "physics_digest": physics_digest(name),
+        "code_digest": code_digest(),
+        "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+    }
+    files.write_bytes(reference_path(name), (json.dumps(record, indent=2) + "\n").encode())
+    return record
+
+
+def load_reference(name: str) -> dict[str, Any]:
+    """The cached reference of a shipped scenario; raises ReferenceError (with the command that
+    regenerates it) if it is missing or was made with other settings, physics or MuJoCo.
+
+    A change of the simulator's sources only marks it ``stale_code`` (a refactoring that changes no
+    number must not force a rerun; the golden tests tell whether numbers changed)."""
+    name = pathlib.Path(name).stem
+    path = reference_path(name)
+    hint = f"regenerate it with: hcm-swim bench {name} --regenerate-references"
+    if not path.exists():
+        raise ReferenceError(f"no convergence reference for {name} ({path}); {hint}")
+    record = json.loads(path.read_text())
+    if record.get("mujoco_version") != mujoco.__version__:
+        raise ReferenceError(f"the reference of {name} was made with mujoco {record.get('mujoco_version')}, "
+                             f"this is {mujoco.__version__}; {hint}")
+    expected = {**dataclasses.asdict(_load(name, reference_overrides(name)).resolution), "representation": "rod"}
+    if record.get("settings") != expected:
+        raise ReferenceError(f"the reference of {name} was made at other settings than its scenario's "
+                             f"[reference] table; {hint}")
+    if record.get("physics_digest") != physics_digest(name):
+        raise ReferenceError(f"the scenario {name} (or its fish) changed since its reference was made; {hint}")
+    record["stale_code"] = record.get("code_digest") != code_digest()
+    return record

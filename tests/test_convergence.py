@@ -1,0 +1,114 @@
+"""Convergence and divergence: errors shrink with the timestep at the expected order, unstable
+settings are caught the step they fail, and the bench's bookkeeping (errors, Pareto front) is right.
+
+The spatial order (element size) is tested against closed forms in test_rod_closed_forms.py
+(cantilever deflection and first natural frequency, both first order in the element length).
+"""
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from hcm_swim import MATERIALS, RectangularSection, bench, convergence, stability, stepping
+from hcm_swim.clip_model import build_strip
+
+PLASTIC = MATERIALS["plastic"]
+L, H, T = 0.1, 0.015, 0.381e-3
+SECTION = RectangularSection(H, T)
+EI = PLASTIC.young_pa * SECTION.weak_inertia_m4
+OMEGA_1 = 1.8751**2 * math.sqrt(EI / (PLASTIC.density_kg_m3 * SECTION.area_m2 * L**4))
+
+
+def _amplitude_after_two_periods(timestep_s, n=20):
+    """Tip amplitude in the second period of an undamped cantilever released from its static shape:
+    what the integrator's numerical damping takes away."""
+    model = build_strip(L, H, T, PLASTIC, n, timestep_s=timestep_s, damping_s=0.0)
+    data = mujoco.MjData(model)
+    tip = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{n}")
+    x = np.linspace(0, L, n + 1)
+    shape = (x / L) ** 2 * (3 - x / L) / 2 * 1e-3
+    for i in range(2, n + 1):
+        body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{i}")
+        data.qpos[model.jnt_qposadr[model.body_jntadr[body] + 1]] = shape[i]
+    period = 2 * math.pi / OMEGA_1
+    peak = 0.0
+    while data.time < 2 * period:
+        stepping.step(model, data, "free vibration")
+        if data.time > period:
+            peak = max(peak, abs(data.xpos[tip][1]))
+    return peak
+
+
+def test_timestep_error_shrinks_at_first_order():
+    # The discrete integrator is implicit (Euler-like): an undamped oscillation loses amplitude at a
+    # rate ~ omega^2 dt per unit time, so the amplitude error is first order in dt. Observed order
+    # from three steps halving (Richardson, no reference needed): p = log2(d1 / d2) with d the
+    # differences of successive amplitudes. Measured 0.89 (4e-4, 2e-4, 1e-4 s; with a 1.25e-5 s
+    # reference the errors are 8.7 %, 4.4 %, 2.0 %). The band 0.7-1.3 rejects zeroth and second order.
+    a = [_amplitude_after_two_periods(dt) for dt in (4e-4, 2e-4, 1e-4)]
+    assert a[0] < a[1] < a[2] < 1e-3  # each halving removes numerical damping; none adds energy
+    order = math.log2((a[1] - a[0]) / (a[2] - a[1]))
+    assert 0.7 < order < 1.3
+
+
+def test_divergence_of_a_trial_is_caught_with_time_cause_and_hint():
+    # The strip-bodied reference fish at twice its pressure runs away at t ~ 0.52 s with a 1 ms step
+    # (measured). The stability map records it as diverged, naming the time, the cause and the body.
+    row = stability.run_case("fig3_pneumatic_reference", ("drive.pressure_kpa=300.0",))
+    assert row["status"] == "diverged"
+    assert 0.3 < row["time_s"] < 0.8
+    assert row["cause"].startswith(("runaway velocity", "mjWARN_BAD"))
+    assert row["where"]
+    assert "diverged during trial at t = " in row["message"]
+    assert "hint: halve sim.timestep_s" in row["message"]
+
+
+def test_non_finite_state_is_caught():
+    model = build_strip(L, H, T, PLASTIC, 12, timestep_s=1e-3, damping_s=0.0)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    data.qvel[3] = np.nan
+    with pytest.raises(stepping.SimulationDiverged, match="non-finite state"):
+        stepping.check(model, data, "test", 0.0)
+
+
+def test_stability_map_row_for_a_refused_setting():
+    row = stability.run_case("hcm_pneumatic_body", ("sim.elements=13",))
+    assert row["status"] == "invalid"
+    assert "sim.elements" in row["message"]
+
+
+def test_relative_errors():
+    ref = {"psi_l_deg": 40.0, "snap_time_s": None}
+    assert convergence.relative_errors({"psi_l_deg": 41.0, "snap_time_s": None}, ref) == {
+        "psi_l_deg": pytest.approx(0.025), "snap_time_s": 0.0}
+    assert convergence.relative_errors({"psi_l_deg": 40.0, "snap_time_s": 0.05}, ref)["snap_time_s"] == math.inf
+
+
+def test_pareto_front():
+    rows = [{"status": "ok", "wall_s": w, "max_rel_error": e} for w, e in
+            [(1.0, 0.10), (2.0, 0.05), (3.0, 0.06), (4.0, 0.0), (0.5, 0.5)]]
+    rows.append({"status": "diverged", "max_rel_error": None})
+    bench.pareto_front(rows)
+    assert [r["pareto"] for r in rows] == [True, True, False, True, True, False]
+
+
+def test_reference_settings_come_from_the_scenario():
+    assert convergence.reference_overrides("fig3_pneumatic_hcm") == (
+        "sim.elements=60", "sim.solver_iterations=100", "sim.solver_tolerance=1e-10", "sim.timestep_s=0.00025")
+
+
+def test_bench_refuses_a_missing_reference(tmp_path, monkeypatch):
+    monkeypatch.setattr(convergence, "REFERENCE_DIR", tmp_path)
+    with pytest.raises(convergence.ReferenceError, match="hcm-swim bench snap_plastic --regenerate-references"):
+        convergence.load_reference("snap_plastic")
+
+
+def test_energy_growth_without_input_is_divergence():
+    model = build_strip(L, H, T, PLASTIC, 12, timestep_s=1e-3, damping_s=0.0)
+    watch = stepping.EnergyWatch("free hold", start_energy_j=1e-3)
+    watch.check(model, 1.04e-3, 0.1)  # within the 5 % allowance: round-off and constraint energy
+    with pytest.raises(stepping.SimulationDiverged, match="free hold at t = 0.2000 s .energy grew without input"):
+        watch.check(model, 1.2e-3, 0.2)
