@@ -18,7 +18,6 @@ import os
 from typing import Any, Callable, Iterable
 
 from hcm_swim import convergence
-from hcm_swim.convergence import Measurement
 from hcm_swim.scenario import ScenarioError
 from hcm_swim.stepping import SimulationDiverged
 

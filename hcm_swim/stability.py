@@ -97,7 +97,7 @@ def _assemble(name, overrides):
 
     sc = convergence._load(name, overrides)
     if not sc.geometry.is_closable:
-        raise ScenarioError(f"the ribbon cannot be closed (closing angle asin(1/gamma_s) + theta <= 0)")
+        raise ScenarioError("the ribbon cannot be closed (closing angle asin(1/gamma_s) + theta <= 0)")
     clip = build_clip(sc.geometry, sc.material, sc.resolution, sc.options)
     pos, _ = assemble(clip, sc.assembly, use_cache=False)
     psi = sum(pos.psi_l_deg.values()) / len(pos.psi_l_deg)
