@@ -40,8 +40,8 @@ def grid(name: str, quick: bool = False) -> list[Point]:
 
     Full: element count {24, default, 1.5 x default} x timestep {2 dt, dt, dt / 2} (at the default
     elements; the other counts at dt), solver iterations {10, 100} and tolerance 1e-6 at the
-    defaults, the shell ribbon (mechanism), and the reference settings themselves (timed in the
-    same run). Quick: the defaults, 24 elements and 2 dt.
+    defaults, the shell ribbon (mechanism), and for the trials the reference settings themselves
+    (timed in the same run). Quick: the defaults, 24 elements and 2 dt.
     """
     scenario = convergence._load(name, ())
     r = scenario.resolution
@@ -64,7 +64,10 @@ def grid(name: str, quick: bool = False) -> list[Point]:
     ]
     if convergence.scenario_kind(name) == "mechanism":
         points.append(Point("shell", (), "shell"))
-    points.append(Point("reference", convergence.reference_overrides(name)))
+    else:
+        # The fish trials' speed-up over their reference is a target, so the reference settings are
+        # timed in the same run; a mechanism reference (up to ~15 min) keeps its cached wall time.
+        points.append(Point("reference", convergence.reference_overrides(name)))
     return points
 
 

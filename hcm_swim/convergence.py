@@ -186,13 +186,21 @@ def physics_digest(name: str) -> str:
     return hashlib.sha256(json.dumps(tables, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
-def code_digest() -> str:
-    """Hash of the simulator's sources (the package's .py files, this one aside)."""
+_MECHANISM_SOURCES = ("geometry", "materials", "clip_model", "assembly", "stepping", "metrics", "mechanism",
+                      "scenario", "theory", "shell_clip")
+_SOURCES = {
+    "mechanism": _MECHANISM_SOURCES,
+    "trial": _MECHANISM_SOURCES + ("fluid", "fish_model", "strip_body", "actuators", "swim", "analysis",
+                                   "trial_scenario"),
+}
+
+
+def code_digest(kind: str) -> str:
+    """Hash of the simulator's sources that a ``kind`` ('mechanism' or 'trial') run executes."""
     digest = hashlib.sha256()
-    for path in sorted(pathlib.Path(__file__).parent.glob("*.py")):
-        if path.name not in ("convergence.py", "bench.py", "cli.py", "stability.py", "plots.py", "render.py",
-                             "rerun_log.py", "report.py"):
-            digest.update(path.name.encode() + path.read_bytes())
+    folder = pathlib.Path(__file__).parent
+    for module in _SOURCES[kind]:
+        digest.update(module.encode() + (folder / f"{module}.py").read_bytes())
     return digest.hexdigest()[:16]
 
 
@@ -215,7 +223,7 @@ def compute_reference(name: str) -> dict[str, Any]:
         "mujoco_version": mujoco.__version__,
         "python": sys.version.split()[0],
         "physics_digest": physics_digest(name),
-        "code_digest": code_digest(),
+        "code_digest": code_digest(measurement.kind),
         "created": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
     }
     files.write_bytes(reference_path(name), (json.dumps(record, indent=2) + "\n").encode())
@@ -243,5 +251,5 @@ def load_reference(name: str) -> dict[str, Any]:
                              f"[reference] table; {hint}")
     if record.get("physics_digest") != physics_digest(name):
         raise ReferenceError(f"the scenario {name} (or its fish) changed since its reference was made; {hint}")
-    record["stale_code"] = record.get("code_digest") != code_digest()
+    record["stale_code"] = record.get("code_digest") != code_digest(record["kind"])
     return record

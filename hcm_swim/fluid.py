@@ -19,9 +19,14 @@ Each panel carries, per step (all SI):
   modified, refactored M: measured in tests/test_fluid.py), so that it is implicit: as an explicit
   force from the last step's acceleration an added mass 25x the ribbon's own mass is unstable. The
   rate-of-normal part of d/dt(m_a v_n n), -m_a ((dn/dt . v) n + v_n dn/dt), is applied as a force.
-  Left out: the velocity-product part of the point's acceleration, -m_a (n . dJ/dt qvel) n
-  (centripetal and Coriolis terms of the kinematic chain; ~2e-3 N summed on the HCM fish, against
-  ~3e-2 N of drag).
+  Rigid panels (fin, head) also get the velocity-product part of the point's acceleration,
+  -m_a (n . dJ/dt qvel) n, and the Munk couple -m_a v_n (v x n) on their body: with both, the power
+  of the added-mass forces is exactly -d/dt (1/2 m_a v_n^2) (Kirchhoff's equations of a body in
+  potential flow; Lamb, Hydrodynamics, 1932, Sec. 124-126; tested in tests/test_fluid.py). Without
+  them the rate-of-normal force pumped energy into the rivet's light roll about the fin chord and
+  the servo fish diverged at dt <= 0.25 ms (found by a helper's energy audit). Left out for the
+  ribbon panels, whose normal is not a body's: their -m_a (n . dJ/dt qvel) n (~2e-3 N summed on
+  the HCM fish, against ~3e-2 N of drag).
 * buoyancy               F = rho g V (up); the weight is MuJoCo's gravity on the body masses.
 * trailing edge          F = m w u n - 1/2 m w^2 tau at the fin's trailing edge (m the added mass
   per unit length there, tau the unit tangent towards the edge, n the normal, u and w the edge's
@@ -166,12 +171,18 @@ def strip_added_mass_kg(water: Water, span_m: float, length_m) -> np.ndarray:
     return water.density_kg_m3 * np.pi * span_m**2 / 4.0 * np.asarray(length_m, dtype=float)
 
 
+_NEXT, _PREV = np.array([1, 2, 0]), np.array([2, 0, 1])
+
+
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """a x b over the last axis (broadcasting); np.cross's axis handling costs more than the
     arithmetic for these small arrays (a third of the fluid model's time, profiled)."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+    return a[..., _NEXT] * b[..., _PREV] - a[..., _PREV] * b[..., _NEXT]
+
+
+def _skew(w: np.ndarray) -> np.ndarray:
+    """The matrix S(w) with S(w) r = w x r."""
+    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
 
 
 def _norm(x: np.ndarray) -> np.ndarray:
@@ -295,6 +306,11 @@ class FluidModel:
         self._hinge = (types == mujoco.mjtJoint.mjJNT_HINGE) if simple else None
         self._axes, self._anchors = np.zeros((model.njnt + 1, 3)), np.zeros((model.njnt + 1, 3))
         self._qvel = np.zeros(model.nv + 1)  # qvel with a zero for the padding index
+        # Rigid panels with added mass, grouped by body (Kirchhoff's terms, one mj_jacDot per body).
+        rigid = np.flatnonzero((panels.vertex < 0) & (panels.added_mass_kg > 0))
+        self._rigid_groups = [(int(b), rigid[panels.body[rigid] == b]) for b in np.unique(panels.body[rigid])]
+        self._jacp, self._jacr = np.zeros((3, model.nv)), np.zeros((3, model.nv))
+        self._munk_generalized = np.zeros(model.nv)
         if decoupled and terms.added_mass and not allow_decoupled_dofs:
             names = ", ".join(model.body(b).name or str(b) for b in decoupled[:3])
             raise ValueError(
@@ -358,6 +374,7 @@ class FluidModel:
             n = len(data.M)
             data.M[:] += np.bincount(self._m_index.ravel(), outer.ravel(), minlength=n + 1)[:n]
             mujoco.mj_factorM(m, data)
+            momentum = momentum + self._rigid_velocity_products(data, points, normals, vel, v_n)
         gnorm = np.linalg.norm(self.gravity)
         if terms.buoyancy and gnorm > 0:
             buoy = np.outer(rho * p.volume_m3, -self.gravity)
@@ -366,11 +383,39 @@ class FluidModel:
         total = drag + friction + momentum + buoy
         generalized = np.einsum("kic,ki->kc", jac_c, total)
         data.qfrc_applied[:] = np.bincount(self._chains.ravel(), generalized.ravel(), minlength=m.nv + 1)[: m.nv]
+        if terms.added_mass:
+            data.qfrc_applied[:] += self._munk_generalized
         te_force = np.zeros(3)
         if terms.trailing_edge and self.trailing_edge is not None:
             te_force = self._trailing_edge_force(data)
         self.last = FluidForces(drag, friction, momentum, buoy, points, normals, vel, te_force)
         return self.last
+
+    def _rigid_velocity_products(self, data: mujoco.MjData, points: np.ndarray, normals: np.ndarray,
+                                 vel: np.ndarray, v_n: np.ndarray) -> np.ndarray:
+        """Kirchhoff's terms of the rigid panels' added mass (module docstring): returns the
+        per-panel forces -m_a (n . a_vp) n and puts the Munk couples' generalized forces into
+        ``_munk_generalized``.
+
+        a_vp = dJ/dt qvel of a point on body b is a_o + alpha x r + omega x (omega x r), with a_o
+        and alpha the velocity-product accelerations of b's origin (one ``mj_jacDot`` per body),
+        omega b's angular velocity and r the point's offset from b's origin.
+        """
+        p = self.panels
+        forces = np.zeros_like(normals)
+        self._munk_generalized[:] = 0.0
+        for body, k in self._rigid_groups:
+            mujoco.mj_jacDot(self.model, data, self._jacp, self._jacr, data.xpos[body], body)
+            a_o, alpha = self._jacp @ data.qvel, self._jacr @ data.qvel
+            s_omega = _skew(data.cvel[body, :3])
+            r = points[k] - data.xpos[body]
+            a_vp = a_o + r @ (_skew(alpha) + s_omega @ s_omega).T
+            m_a = p.added_mass_kg[k]
+            forces[k] = -(m_a * np.einsum("ki,ki->k", normals[k], a_vp))[:, None] * normals[k]
+            couple = -((m_a * v_n[k])[:, None] * _cross(vel[k], normals[k])).sum(axis=0)
+            mujoco.mj_jacBody(self.model, data, None, self._jacr, body)
+            self._munk_generalized += self._jacr.T @ couple
+        return forces
 
     def _chain_jacobians(self, data: mujoco.MjData, points: np.ndarray) -> np.ndarray:
         """Translational Jacobians of the panel points restricted to their chains' DOFs (K, 3, C).

@@ -260,3 +260,60 @@ def test_added_mass_update_equals_the_dense_sum_on_a_fish():
     mujoco.mj_fullM(model, data, after)
     np.testing.assert_allclose(after - before, dense, rtol=0, atol=1e-12 * np.abs(dense).max())
     assert np.abs(dense[np.tril_indices(model.nv, -1)]).max() > 1e-4  # couplings were exercised
+
+
+def test_rigid_panel_added_mass_conserves_energy():
+    """A plate with added mass on a free chain, no drag: with the Kirchhoff terms (the full point
+    acceleration and the Munk couple) the kinetic energy 1/2 v^T (M + M_a) v is conserved to the
+    integrator's O(dt); the rate-of-normal force alone pumped energy into the rotations and diverged."""
+    xml = """<mujoco><option timestep="1e-4" integrator="discrete" gravity="0 0 0"/><worldbody><body name="base">
+    <joint type="slide" axis="1 0 0"/><joint type="slide" axis="0 1 0"/><joint type="hinge" axis="0 0 1"/>
+    <geom type="box" size="0.02 0.01 0.01" mass="0.01"/>
+    <body name="plate" pos="0.03 0 0"><joint type="hinge" axis="1 0 0"/><joint type="hinge" axis="0 0 1"/>
+    <geom type="box" size="0.03 0.0005 0.02" mass="0.002"/></body></body></worldbody></mujoco>"""
+    m = mujoco.MjModel.from_xml_string(xml)
+    pts = np.array([[0.01, 0, 0.005], [0.03, 0, -0.01], [0.05, 0, 0.0]])
+    panels = fluid.rigid_panels(m.body("plate").id, pts, np.tile([0, 1.0, 0], (3, 1)), 0.0, 0.0, 0.05,
+                                np.array([0.05, 0.08, 0.1]), 0.0, "fin")
+    terms = fluid.FluidTerms(drag=False, friction=False, added_mass=True, buoyancy=False, trailing_edge=False)
+    d = mujoco.MjData(m)
+    d.qvel[:] = [0.3, -0.2, 2.0, 5.0, -3.0]
+    model = fluid.FluidModel(m, panels, fluid.Water(), terms, allow_decoupled_dofs=True)
+    full = np.zeros((m.nv, m.nv))
+    energies = []
+    for _ in range(3000):
+        mujoco.mj_step1(m, d)
+        model.apply(d)
+        mujoco.mj_fullM(m, d, full)
+        energies.append(0.5 * d.qvel @ full @ d.qvel)
+        mujoco.mj_step2(m, d)
+    energies = np.array(energies)
+    assert np.all(np.isfinite(energies))
+    assert np.abs(energies / energies[0] - 1.0).max() < 0.02
+
+
+def test_rigid_velocity_products_equal_mj_jacdot_per_panel():
+    """The per-body vectorised Kirchhoff terms equal one mj_jacDot / mj_jacBody per panel."""
+    from hcm_swim import swim, trial_scenario
+    sc = trial_scenario.load_trial_scenario("fig4_servo")
+    fish, data = swim.prepare(sc.design, sc.resolution, sc.assembly)
+    m = fish.model
+    fm = fluid.FluidModel(m, fish.panels, sc.water, sc.terms, lateral_body=fish.head_id)
+    data.qvel[:] = np.random.default_rng(0).normal(size=m.nv) * 0.1
+    mujoco.mj_step1(m, data)
+    points, normals = fm.points_and_normals(data)
+    jac = fm._chain_jacobians(data, points)
+    vel = np.einsum("kic,kc->ki", jac, np.r_[data.qvel, 0.0][fm._chains])
+    v_n = np.einsum("ki,ki->k", vel, normals)
+    forces = fm._rigid_velocity_products(data, points, normals, vel, v_n)
+    p = fm.panels
+    expected, munk = np.zeros_like(normals), np.zeros(m.nv)
+    jp, jr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
+    for k in np.flatnonzero((p.vertex < 0) & (p.added_mass_kg > 0)):
+        mujoco.mj_jacDot(m, data, jp, jr, points[k], int(p.body[k]))
+        expected[k] = -p.added_mass_kg[k] * float(normals[k] @ (jp @ data.qvel)) * normals[k]
+        mujoco.mj_jacBody(m, data, None, jr, int(p.body[k]))
+        munk += jr.T @ (-p.added_mass_kg[k] * v_n[k] * np.cross(vel[k], normals[k]))
+    assert np.abs(expected).max() > 1e-5 and np.abs(munk).max() > 1e-5  # exercised
+    np.testing.assert_allclose(forces, expected, rtol=0, atol=1e-12 * np.abs(expected).max())
+    np.testing.assert_allclose(fm._munk_generalized, munk, rtol=0, atol=1e-12 * np.abs(munk).max())
