@@ -20,7 +20,6 @@ import tempfile
 import time
 
 import mujoco
-import numpy as np
 
 from hcm_swim import fluid, swim
 from hcm_swim.trial_scenario import load_trial_scenario
@@ -110,7 +109,7 @@ def main(argv=None) -> int:
         ("collision detection on, MuJoCo default contype", dict(observers=[_Probe(_contacts_default)])),
         ("video 480x320 @ 30 fps", dict(observers=[VideoObserver(tmp / "v.mp4", VideoSettings())])),
         ("rerun log", dict(observers=[RerunLogger(tmp / "r.rrd")])),
-        ("no fluid (the clip in air)", dict(terms=fluid.FluidTerms(False, False, False, False, False))),
+        ("no fluid (the clip in air)", dict(terms=fluid.FluidTerms(False, False, False, False, False, False))),
         ("record every 10th step", dict(record_every=10)),
     ]
     for label, kw in cases:

@@ -40,7 +40,8 @@ def grid(name: str, quick: bool = False) -> list[Point]:
 
     Full: element count {24, default, 1.5 x default} x timestep {2 dt, dt, dt / 2} (at the default
     elements; the other counts at dt), solver iterations {10, 100} and tolerance 1e-6 at the
-    defaults, the shell ribbon (mechanism), and for the trials the reference settings themselves
+    defaults, for the mechanism dt / 4 (the reference's step at the default elements) and the shell
+    ribbon, and for the trials the reference settings themselves
     (timed in the same run). Quick: the defaults, 24 elements and 2 dt.
     """
     scenario = convergence._load(name, ())
@@ -63,6 +64,8 @@ def grid(name: str, quick: bool = False) -> list[Point]:
         Point("tolerance=1e-6", ("sim.solver_tolerance=1e-06",)),
     ]
     if convergence.scenario_kind(name) == "mechanism":
+        # The reference's timestep at the default elements: separates the two refinements.
+        points.append(Point(f"dt={dt / 4 * 1e3:g}ms", (f"sim.timestep_s={dt / 4!r}",)))
         points.append(Point("shell", (), "shell"))
     else:
         # The fish trials' speed-up over their reference is a target, so the reference settings are

@@ -69,13 +69,16 @@ class Water:
 
 @dataclasses.dataclass(frozen=True)
 class FluidTerms:
-    """Which force terms act (all on by default)."""
+    """Which force terms act (all on by default). ``kirchhoff`` (with ``added_mass``): the rigid
+    panels' velocity-product acceleration and Munk couple that make the added mass
+    energy-consistent (off reproduces the model before 2026-12-13, which diverged at small dt)."""
 
     drag: bool = True
     friction: bool = True
     added_mass: bool = True
     buoyancy: bool = True
     trailing_edge: bool = True
+    kirchhoff: bool = True
 
 
 @dataclasses.dataclass(frozen=True)
@@ -374,7 +377,8 @@ class FluidModel:
             n = len(data.M)
             data.M[:] += np.bincount(self._m_index.ravel(), outer.ravel(), minlength=n + 1)[:n]
             mujoco.mj_factorM(m, data)
-            momentum = momentum + self._rigid_velocity_products(data, points, normals, vel, v_n)
+            if terms.kirchhoff:
+                momentum = momentum + self._rigid_velocity_products(data, points, normals, vel, v_n)
         gnorm = np.linalg.norm(self.gravity)
         if terms.buoyancy and gnorm > 0:
             buoy = np.outer(rho * p.volume_m3, -self.gravity)
@@ -383,7 +387,7 @@ class FluidModel:
         total = drag + friction + momentum + buoy
         generalized = np.einsum("kic,ki->kc", jac_c, total)
         data.qfrc_applied[:] = np.bincount(self._chains.ravel(), generalized.ravel(), minlength=m.nv + 1)[: m.nv]
-        if terms.added_mass:
+        if terms.added_mass and terms.kirchhoff:
             data.qfrc_applied[:] += self._munk_generalized
         te_force = np.zeros(3)
         if terms.trailing_edge and self.trailing_edge is not None:
