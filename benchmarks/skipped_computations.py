@@ -2,7 +2,7 @@
 
     .venv/bin/python benchmarks/skipped_computations.py [SCENARIO] [--duration S]
 
-Runs a short trial (default fig3_pneumatic_hcm, 2.4 s, steady window after 0.77 s) as shipped
+Runs a short trial (default fig3_pneumatic_hcm, 3.9 s, steady window after 0.77 s) as shipped
 and with each skipped computation put back, and prints the wall time, the difference and the
 change in the steady speed and tail amplitude. Figures go into BENCHMARKS.md. Timing is wall
 clock on one core; run it on a quiet machine.
@@ -19,6 +19,7 @@ import sys
 import tempfile
 import time
 
+import hcm_swim  # noqa: F401  (first: it picks the headless OpenGL backend before mujoco loads)
 import mujoco
 
 from hcm_swim import fluid, swim
@@ -59,14 +60,18 @@ def _contacts_default(fish, data):
     m.flex_conaffinity[:] = 1
 
 
-def run(scenario, observers=(), use_cache=True, terms=None, record_every=None):
+def run(scenario, observers=(), use_cache=True, terms=None, record_every=None, repeats=3):
+    """The trial's result and its best wall time over ``repeats`` runs [s] (observers: once)."""
     settings = scenario.settings if record_every is None else swim.TrialSettings(
         scenario.settings.duration_s, scenario.settings.transient_s, record_every=record_every)
-    t0 = time.perf_counter()
-    result = swim.run_trial(scenario.design, scenario.drive, settings, scenario.resolution, scenario.assembly,
-                            scenario.water, scenario.coefficients, terms or scenario.terms, use_cache=use_cache,
-                            observers=observers)
-    return result, time.perf_counter() - t0
+    best = float("inf")
+    for _ in range(1 if observers and not isinstance(observers[0], _Probe) else repeats):
+        t0 = time.perf_counter()
+        result = swim.run_trial(scenario.design, scenario.drive, settings, scenario.resolution, scenario.assembly,
+                                scenario.water, scenario.coefficients, terms or scenario.terms, use_cache=use_cache,
+                                observers=observers)
+        best = min(best, time.perf_counter() - t0)
+    return result, best
 
 
 def time_fluid_apply(scenario, per_panel: bool, steps: int = 400) -> float:
@@ -91,7 +96,7 @@ def time_fluid_apply(scenario, per_panel: bool, steps: int = 400) -> float:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("scenario", nargs="?", default="fig3_pneumatic_hcm")
-    parser.add_argument("--duration", type=float, default=2.4)
+    parser.add_argument("--duration", type=float, default=3.9)
     args = parser.parse_args(argv)
     period = None
     scenario = load_trial_scenario(args.scenario, ["trial.transient_s=0.7"], duration_s=args.duration)

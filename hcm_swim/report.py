@@ -49,8 +49,21 @@ def trial_record(scenario: TrialScenario, result: TrialResult) -> dict[str, Any]
         "mujoco_warnings": result.mujoco_warnings,
         "mujoco_version": mujoco.__version__,
         "scenario": scenario.raw,
+        "warnings": trial_warnings(result),
     }
     return json_safe(record)
+
+
+def trial_warnings(result: TrialResult) -> list[str]:
+    """What makes a trial's figures suspect although it ran: a tail that does not swing through
+    zero twice per period (one snap per half stroke) in the steady window. At coarse settings the
+    integrator slows the snap until the clip stops snapping and the speed halves (BENCHMARKS.md)."""
+    crossings = result.summary.crossings_per_period
+    if math.isfinite(crossings) and crossings < 1.5:
+        return [f"the tail crossed zero {crossings:.1f} times per period in the steady window, not 2: the "
+                "clip does not snap every half stroke (too weak a drive, or too coarse sim.timestep_s / "
+                "sim.elements: see BENCHMARKS.md)"]
+    return []
 
 
 def reproduce_table(records: list[dict[str, Any]]) -> dict[str, Any]:
@@ -80,6 +93,7 @@ def format_trial(record: dict[str, Any]) -> str:
              f"  {'Strouhal number':34s} {_f(record['strouhal']):>12s}",
              f"  {'head yaw peak-to-peak [deg]':34s} {_f(s['yaw_peak_to_peak_deg']):>12s}",
              f"  {'straightness, turn rate [deg/s]':34s} {_f(s['straightness']):>12s} {_f(s['turn_rate_deg_s']):>12s}"]
+    lines += [f"  warning: {w}" for w in record.get("warnings", [])]
     return "\n".join(lines)
 
 

@@ -54,11 +54,12 @@ def test_timestep_error_shrinks_at_first_order():
 
 
 def test_divergence_of_a_trial_is_caught_with_time_cause_and_hint():
-    # The strip-bodied reference fish at twice its pressure runs away at t ~ 0.52 s with a 1 ms step
-    # (measured). The stability map records it as diverged, naming the time, the cause and the body.
+    # The strip-bodied reference fish at twice its pressure runs away at t = 1.174 s at its defaults
+    # (24 elements, 2 ms; 0.80 s at 40 elements and 1 ms; measured). The stability map records it as
+    # diverged, naming the time, the cause and the body.
     row = stability.run_case("fig3_pneumatic_reference", ("drive.pressure_kpa=300.0",))
     assert row["status"] == "diverged"
-    assert 0.3 < row["time_s"] < 0.8
+    assert 0.5 < row["time_s"] < 1.5
     assert row["cause"].startswith(("runaway velocity", "mjWARN_BAD"))
     assert row["where"]
     assert "diverged during trial at t = " in row["message"]
@@ -112,3 +113,16 @@ def test_energy_growth_without_input_is_divergence():
     watch.check(model, 1.04e-3, 0.1)  # within the 5 % allowance: round-off and constraint energy
     with pytest.raises(stepping.SimulationDiverged, match="free hold at t = 0.2000 s .energy grew without input"):
         watch.check(model, 1.2e-3, 0.2)
+
+
+def test_a_trial_whose_clip_stops_snapping_says_so():
+    # At 2 ms the integrator slows the pneumatic clip's snap until it no longer snaps (BENCHMARKS.md:
+    # the speed halves). The run is stable, so the trial's record carries a warning instead.
+    from hcm_swim import report, run_trial_scenario, load_trial_scenario
+    overrides = ["sim.timestep_s=0.002", "trial.duration_s=2.4", "trial.transient_s=0.7"]
+    scenario = load_trial_scenario("fig3_pneumatic_hcm", overrides)
+    result = run_trial_scenario(scenario)
+    record = report.trial_record(scenario, result)
+    assert result.summary.crossings_per_period < 1.5
+    assert len(record["warnings"]) == 1 and "does not snap every half stroke" in record["warnings"][0]
+    assert "warning: the tail crossed zero" in report.format_trial(record)
