@@ -44,7 +44,7 @@ def grid(name: str, quick: bool = False) -> list[Point]:
     ribbon, and for the trials the reference settings themselves
     (timed in the same run). Quick: the defaults, 24 elements and 2 dt.
     """
-    scenario = convergence._load(name, ())
+    scenario = convergence.load_any(name, ())
     r = scenario.resolution
     dt, n = r.timestep_s, r.elements
     points = [Point("default")]

@@ -87,7 +87,7 @@ def sim_overrides(table: dict[str, Any]) -> tuple[str, ...]:
 
 def reference_overrides(name: str) -> tuple[str, ...]:
     """The scenario's [reference] table as ``sim.*`` overrides."""
-    table = _load(name, ()).raw.get("reference")
+    table = load_any(name, ()).raw.get("reference")
     if not table:
         raise ScenarioError(f"scenario {name!r} has no [reference] table (the convergence reference's "
                             "settings: elements, timestep_s, solver_iterations, solver_tolerance)")
@@ -99,7 +99,7 @@ def measure(name: str, overrides: tuple[str, ...] | list[str] = (), representati
     overrides = tuple(overrides)
     if representation not in REPRESENTATIONS:
         raise ScenarioError(f"representation must be one of {REPRESENTATIONS}, got {representation!r}")
-    scenario = _load(name, overrides)
+    scenario = load_any(name, overrides)
     kind = "trial" if hasattr(scenario, "settings") else "mechanism"
     settings = {**dataclasses.asdict(scenario.resolution), "representation": representation}
     if kind == "trial":
@@ -109,7 +109,8 @@ def measure(name: str, overrides: tuple[str, ...] | list[str] = (), representati
     return _measure_mechanism(scenario, overrides, settings, representation)
 
 
-def _load(name, overrides):
+def load_any(name: str, overrides=()):
+    """A shipped scenario of either kind (mechanism or trial), loaded with overrides."""
     from hcm_swim.trial_scenario import load_trial_scenario
 
     if scenario_kind(name) == "trial":
@@ -181,7 +182,7 @@ def relative_errors(outputs: dict[str, float | None], reference: dict[str, float
 def physics_digest(name: str) -> str:
     """Hash of the scenario's resolved tables that decide its physics (all but [sim], [reference],
     [paper] and comments); for a trial, the fish file's tables are merged in."""
-    scenario = _load(name, ())
+    scenario = load_any(name, ())
     tables = {k: v for k, v in scenario.raw.items() if k not in ("sim", "reference", "paper")}
     return hashlib.sha256(json.dumps(tables, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
@@ -245,7 +246,7 @@ def load_reference(name: str) -> dict[str, Any]:
     if record.get("mujoco_version") != mujoco.__version__:
         raise ReferenceError(f"the reference of {name} was made with mujoco {record.get('mujoco_version')}, "
                              f"this is {mujoco.__version__}; {hint}")
-    expected = {**dataclasses.asdict(_load(name, reference_overrides(name)).resolution), "representation": "rod"}
+    expected = {**dataclasses.asdict(load_any(name, reference_overrides(name)).resolution), "representation": "rod"}
     if record.get("settings") != expected:
         raise ReferenceError(f"the reference of {name} was made at other settings than its scenario's "
                              f"[reference] table; {hint}")

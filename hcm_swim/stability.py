@@ -67,7 +67,7 @@ def cases(name: str, quick: bool = False) -> list[tuple[str, str, tuple[str, ...
         all_cases = list(MECHANISM_CASES)
     else:
         all_cases = list(TRIAL_CASES)
-        if "pressure_kpa" in convergence._load(name, ()).raw.get("drive", {}):
+        if "pressure_kpa" in convergence.load_any(name, ()).raw.get("drive", {}):
             all_cases += PNEUMATIC_CASES
     if quick:
         wanted = QUICK.get(name, [])
@@ -95,7 +95,7 @@ def _assemble(name, overrides):
     from hcm_swim.assembly import assemble
     from hcm_swim.clip_model import build_clip
 
-    sc = convergence._load(name, overrides)
+    sc = convergence.load_any(name, overrides)
     if not sc.geometry.is_closable:
         raise ScenarioError("the ribbon cannot be closed (closing angle asin(1/gamma_s) + theta <= 0)")
     clip = build_clip(sc.geometry, sc.material, sc.resolution, sc.options)
@@ -107,9 +107,9 @@ def _assemble(name, overrides):
 def _short_trial(name, overrides):
     from hcm_swim import swim
 
-    probe = convergence._load(name, overrides)
+    probe = convergence.load_any(name, overrides)
     duration = max(1.0, 2.0 / probe.drive.frequency_hz)
-    sc = convergence._load(name, (*overrides, "trial.transient_s=0.0", f"trial.duration_s={duration!r}"))
+    sc = convergence.load_any(name, (*overrides, "trial.transient_s=0.0", f"trial.duration_s={duration!r}"))
     result = swim.run_trial(sc.design, sc.drive, sc.settings, sc.resolution, sc.assembly, sc.water,
                             sc.coefficients, sc.terms)
     s = result.summary

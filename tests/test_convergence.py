@@ -126,3 +126,26 @@ def test_a_trial_whose_clip_stops_snapping_says_so():
     assert result.summary.crossings_per_period < 1.5
     assert len(record["warnings"]) == 1 and "does not snap every half stroke" in record["warnings"][0]
     assert "warning: the tail crossed zero" in report.format_trial(record)
+
+
+def test_cli_bench_quick_json(capsys):
+    import json
+
+    from hcm_swim.cli import main
+    assert main(["bench", "hcm_pneumatic_body", "--quick", "--no-stability", "--json", "--jobs", "1"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    (s,) = report["scenarios"]
+    for key in ("default_settings", "default_rel_error", "default_realtime_factor", "reference_wall_s",
+                "default_wall_s", "points"):
+        assert key in s
+    assert [p["label"] for p in s["points"]] == ["default", "elements=24", "dt=2ms"]
+    assert s["default_settings"]["solver_iterations"] == 10 and s["default_settings"]["representation"] == "rod"
+    assert s["default_rel_error"]["psi_l_deg"] < 0.02  # psi_l is converged at the defaults
+    assert any(p["pareto"] for p in s["points"])
+
+
+def test_cli_bench_refuses_an_unknown_scenario(capsys):
+    from hcm_swim.cli import main
+    assert main(["bench", "my_fish", "--quick"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "bench: unknown scenario 'my_fish'" in err[0]
