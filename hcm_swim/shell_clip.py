@@ -97,6 +97,7 @@ import xml.etree.ElementTree as ET
 import mujoco
 import numpy as np
 
+from hcm_swim.clip_model import split_elements
 from hcm_swim.geometry import RibbonGeometry
 from hcm_swim.materials import Material
 from hcm_swim.stepping import SimulationDiverged
@@ -262,12 +263,12 @@ class RibbonMesh:
 
 
 def _split_along(geometry: RibbonGeometry, elements_along: int) -> tuple[int, int]:
-    """Elements of one half in the core (>= 2) and in the arm (>= 3), proportional to length."""
-    core = max(2, round(elements_along * geometry.core_half_length_m / geometry.half_length_m))
-    arm = elements_along - core
-    if arm < 3:
-        raise ValueError(f"elements_along={elements_along} leaves fewer than 3 arm elements per half")
-    return core, arm
+    """Elements of one half in the core (>= 2) and in the arm (>= 3), proportional to length (as
+    the rod model splits them)."""
+    try:
+        return split_elements(geometry, 2 * elements_along)
+    except ValueError:
+        raise ValueError(f"elements_along={elements_along} leaves fewer than 3 arm elements per half") from None
 
 
 def auto_elements_across(geometry: RibbonGeometry, elements_along: int) -> int:

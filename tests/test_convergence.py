@@ -11,28 +11,19 @@ import mujoco
 import numpy as np
 import pytest
 
-from hcm_swim import MATERIALS, RectangularSection, bench, convergence, stability, stepping
+import cantilever
+from hcm_swim import MATERIALS, bench, convergence, stability, stepping
 from hcm_swim.clip_model import build_strip
 
 PLASTIC = MATERIALS["plastic"]
-L, H, T = 0.1, 0.015, 0.381e-3
-SECTION = RectangularSection(H, T)
-EI = PLASTIC.young_pa * SECTION.weak_inertia_m4
-OMEGA_1 = 1.8751**2 * math.sqrt(EI / (PLASTIC.density_kg_m3 * SECTION.area_m2 * L**4))
+L, H, T = cantilever.L, cantilever.H, cantilever.T
 
 
 def _amplitude_after_two_periods(timestep_s, n=20):
     """Tip amplitude in the second period of an undamped cantilever released from its static shape:
     what the integrator's numerical damping takes away."""
-    model = build_strip(L, H, T, PLASTIC, n, timestep_s=timestep_s, damping_s=0.0)
-    data = mujoco.MjData(model)
-    tip = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{n}")
-    x = np.linspace(0, L, n + 1)
-    shape = (x / L) ** 2 * (3 - x / L) / 2 * 1e-3
-    for i in range(2, n + 1):
-        body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{i}")
-        data.qpos[model.jnt_qposadr[model.body_jntadr[body] + 1]] = shape[i]
-    period = 2 * math.pi / OMEGA_1
+    model, data, tip = cantilever.released_cantilever(n, timestep_s)
+    period = 2 * math.pi / cantilever.OMEGA_1
     peak = 0.0
     while data.time < 2 * period:
         stepping.step(model, data, "free vibration")

@@ -6,13 +6,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from hcm_swim import MATERIALS, RectangularSection
 from hcm_swim.clip_model import build_strip
 
-PLASTIC = MATERIALS["plastic"]
-L, H, T = 0.1, 0.015, 0.381e-3
-SECTION = RectangularSection(H, T)
-EI = PLASTIC.young_pa * SECTION.weak_inertia_m4
+from cantilever import EI, H, L, OMEGA_1, PLASTIC, SECTION, T, released_cantilever
 
 
 def _tip(model, data, elements):
@@ -45,19 +41,9 @@ def test_cantilever_tip_deflection_converges_first_order():
     assert abs(fine) < abs(coarse) / 1.8  # first order: halving l_e halves the error
 
 
-OMEGA_1 = 1.8751**2 * math.sqrt(EI / (PLASTIC.density_kg_m3 * SECTION.area_m2 * L**4))
-
-
 def _free_vibration(n, periods, damping_s=0.0):
     """Tip lateral trace after release from the static cantilever curve (close to mode 1)."""
-    model = build_strip(L, H, T, PLASTIC, n, timestep_s=2e-5, damping_s=damping_s)
-    data = mujoco.MjData(model)
-    tip = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{n}")
-    x = np.linspace(0, L, n + 1)
-    shape = (x / L) ** 2 * (3 - x / L) / 2 * 1e-3
-    for i in range(2, n + 1):
-        body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"strip_{i}")
-        data.qpos[model.jnt_qposadr[model.body_jntadr[body] + 1]] = shape[i]
+    model, data, tip = released_cantilever(n, 2e-5, damping_s)
     ys, ts = [], []
     for _ in range(int(periods * 2 * math.pi / OMEGA_1 / model.opt.timestep)):
         mujoco.mj_step(model, data)
