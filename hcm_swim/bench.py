@@ -5,8 +5,8 @@ A grid point is a set of ``sim.*`` overrides (element count, timestep, solver it
 tolerance) and a ribbon representation (the default discrete elastic rod; for the mechanism, the
 2D shell of ``shell_clip.py`` as well). Each point's error is the largest relative error of the
 scenario's outputs (``convergence.OUTPUTS``) against the cached reference; its cost is its wall
-time. Points run in separate processes (``jobs`` at a time, one core each: MuJoCo steps on one
-thread), so each is timed as a single-core run.
+time. Points run in separate processes (``jobs`` at a time; MuJoCo steps on one thread and the
+fluid model's numpy arrays are too small for threaded BLAS), so each is timed as a one-core run.
 """
 
 from __future__ import annotations
@@ -14,11 +14,9 @@ from __future__ import annotations
 import concurrent.futures
 import dataclasses
 import math
-import os
 from typing import Any, Callable, Iterable
 
 from hcm_swim import convergence
-from hcm_swim.scenario import ScenarioError
 from hcm_swim.stepping import SimulationDiverged
 
 ERROR_BAND = 0.02  # the issue's band: a setting is acceptable within 2 % of the reference on every output
@@ -42,7 +40,8 @@ def grid(name: str, quick: bool = False) -> list[Point]:
     elements; the other counts at dt), solver iterations {10, 100} and tolerance 1e-6 at the
     defaults, for the mechanism dt / 4 (the reference's step at the default elements) and the shell
     ribbon, and for the trials the reference settings themselves
-    (timed in the same run). Quick: the defaults, 24 elements and 2 dt.
+    (timed in the same run). Quick: the defaults, 24 elements and 2 dt. A point that repeats another's settings
+    (24 elements where that is the default) is left out.
     """
     scenario = convergence.load_any(name, ())
     r = scenario.resolution
@@ -58,7 +57,10 @@ def grid(name: str, quick: bool = False) -> list[Point]:
     points += [
         Point(f"elements={finer_n}", (f"sim.elements={finer_n}",)),
         Point(f"dt={dt / 2 * 1e3:g}ms", (f"sim.timestep_s={dt / 2!r}",)),
-        Point(f"elements=24,dt={2 * dt * 1e3:g}ms", ("sim.elements=24", f"sim.timestep_s={2 * dt!r}")),
+    ]
+    if n != 24:  # else it repeats the 2 dt point
+        points.append(Point(f"elements=24,dt={2 * dt * 1e3:g}ms", ("sim.elements=24", f"sim.timestep_s={2 * dt!r}")))
+    points += [
         Point("iterations=10", ("sim.solver_iterations=10",)),
         Point("iterations=100", ("sim.solver_iterations=100",)),
         Point("tolerance=1e-6", ("sim.solver_tolerance=1e-06",)),
@@ -81,14 +83,8 @@ def _run_point(name: str, point: Point) -> dict[str, Any]:
         return {"status": "ok", "measurement": m.to_dict()}
     except SimulationDiverged as err:
         return {"status": "diverged", "message": str(err), "time_s": err.time_s}
-    except (ScenarioError, ValueError, RuntimeError, ImportError) as err:
+    except Exception as err:  # noqa: BLE001 - one failed point must not lose the others
         return {"status": "failed", "message": f"{type(err).__name__}: {err}"}
-
-
-def _worker_init() -> None:
-    # One core per point: keep numpy's BLAS single-threaded (MuJoCo steps on one thread).
-    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-        os.environ[var] = "1"
 
 
 def run_points(tasks: list[tuple[str, Point]], jobs: int = 1,
@@ -101,7 +97,7 @@ def run_points(tasks: list[tuple[str, Point]], jobs: int = 1,
             if progress:
                 progress(name, point, results[i])
         return results  # type: ignore[return-value]
-    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, initializer=_worker_init) as pool:
+    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
         futures = {pool.submit(_run_point, name, point): i for i, (name, point) in enumerate(tasks)}
         for future in concurrent.futures.as_completed(futures):
             i = futures[future]
@@ -116,9 +112,11 @@ def pareto_front(points: list[dict[str, Any]]) -> None:
     error (the reference settings included)."""
     ok = [p for p in points if p["status"] == "ok" and p["max_rel_error"] is not None]
     for p in points:
+        # Only points compared on the same outputs compete (the shell has no snap time).
+        rivals = [q for q in ok if q.get("outputs_compared") == p.get("outputs_compared")]
         p["pareto"] = p in ok and not any(
             q is not p and q["wall_s"] <= p["wall_s"] and q["max_rel_error"] <= p["max_rel_error"]
-            and (q["wall_s"] < p["wall_s"] or q["max_rel_error"] < p["max_rel_error"]) for q in ok)
+            and (q["wall_s"] < p["wall_s"] or q["max_rel_error"] < p["max_rel_error"]) for q in rivals)
 
 
 def scenario_report(name: str, points: list[Point], results: list[dict[str, Any]],
@@ -136,12 +134,18 @@ def scenario_report(name: str, points: list[Point], results: list[dict[str, Any]
             worst = max(errors.values()) if errors else None
             row.update(settings=m["settings"], outputs=m["outputs"], rel_error=errors, max_rel_error=worst,
                        wall_s=m["wall_s"], sim_s=m["sim_s"], realtime_factor=m["realtime_factor"],
-                       within_band=worst is not None and worst <= ERROR_BAND,
+                       within_band=(worst is not None and worst <= ERROR_BAND
+                                    and len(errors) == len(reference["outputs"])),
                        outputs_compared=sorted(errors))
         else:
             row.update(message=result["message"], max_rel_error=None)
         rows.append(row)
     pareto_front(rows)
+    for row in rows:  # JSON has no infinity: an output only one of two runs has (a snap) is "inf"
+        if "rel_error" in row:
+            row["rel_error"] = {k: ("inf" if math.isinf(v) else v) for k, v in row["rel_error"].items()}
+        if isinstance(row.get("max_rel_error"), float) and math.isinf(row["max_rel_error"]):
+            row["max_rel_error"] = "inf"
     default = rows[0]
     full = [r for r in rows if r["status"] == "ok" and r["representation"] == "rod"]
     within = [r for r in full if r["within_band"]]
@@ -155,6 +159,7 @@ def scenario_report(name: str, points: list[Point], results: list[dict[str, Any]
         "error_band": ERROR_BAND,
         "reference": {k: reference[k] for k in ("settings", "outputs", "wall_s", "mujoco_version", "created")},
         "reference_stale_code": reference.get("stale_code", False),
+        "reference_stale_mujoco": reference.get("stale_mujoco", False),
         "reference_wall_s": reference_wall,
         "reference_wall_source": "this run" if ref_row else "cached reference",
         "default_settings": default.get("settings"),
@@ -177,7 +182,7 @@ def scenario_report(name: str, points: list[Point], results: list[dict[str, Any]
 def bench(names: Iterable[str] = BENCH_SCENARIOS, quick: bool = False, jobs: int = 1,
           progress: Callable[[str, Point, dict], None] | None = None) -> dict[str, Any]:
     """Benchmarks the scenarios against their cached references (``convergence.load_reference``
-    raises ReferenceError first if one is missing or stale)."""
+    raises StaleReferenceError first if one is missing or stale)."""
     names = [n for n in names]
     references = {name: convergence.load_reference(name) for name in names}
     plan = {name: grid(name, quick) for name in names}
@@ -198,7 +203,8 @@ def format_report(report: dict[str, Any]) -> str:
         ref = s["reference"]
         lines.append(f"{s['scenario']} ({s['kind']}): reference {_outputs(ref['outputs'])}, "
                      f"{s['reference_wall_s']:.1f} s wall ({s['reference_wall_source']})"
-                     + ("  [code changed since the reference]" if s["reference_stale_code"] else ""))
+                     + ("  [code changed since the reference]" if s["reference_stale_code"] else "")
+                     + (f"  [reference made with mujoco {ref['mujoco_version']}]" if s["reference_stale_mujoco"] else ""))
         lines.append(f"  {'setting':<26}{'wall [s]':>9}{'RTF':>8}{'max err':>9}  outputs")
         for p in s["points"]:
             if p["status"] != "ok":
@@ -216,10 +222,10 @@ def format_report(report: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def _pct(value: float | None) -> str:
+def _pct(value: float | str | None) -> str:
     if value is None:
         return "-"
-    return "inf" if math.isinf(value) else f"{100 * value:.1f}%"
+    return "inf" if value == "inf" or math.isinf(value) else f"{100 * value:.1f}%"
 
 
 def _outputs(outputs: dict[str, Any]) -> str:

@@ -45,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.func in (_theory, _mechanism):
             return args.func(load_scenario(args.scenario, args.overrides), args)
         return args.func(args)
-    except (ScenarioError, SimulationDiverged, RuntimeError, ValueError) as err:
+    except (ScenarioError, SimulationDiverged, RuntimeError, ValueError, mujoco.FatalError) as err:
         print(f"hcm-swim: error: {err}", file=sys.stderr)
         return 2
     except OSError as err:
@@ -109,7 +109,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("scenarios", nargs="*", metavar="SCENARIO",
                    help="shipped scenario names (default: the four mechanism and three trial scenarios)")
     p.add_argument("--quick", action="store_true",
-                   help="three settings per scenario and a small stability map (a few minutes)")
+                   help="up to three settings per scenario and a small stability map (a few minutes)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of tables")
     p.add_argument("--out", metavar="FILE.json", help="also write the JSON report into FILE.json")
     p.add_argument("--jobs", type=int, default=None, metavar="N",
@@ -239,7 +239,7 @@ def _bench(args) -> int:
                                 f"{', '.join(bench.BENCH_SCENARIOS)}")
     if args.out:
         _check_outputs(files=(args.out,))
-    jobs = args.jobs or min(2, os.cpu_count() or 1)
+    jobs = args.jobs if args.jobs is not None else min(2, os.cpu_count() or 1)
     if jobs < 1:
         raise ScenarioError(f"--jobs must be >= 1, got {jobs}")
     quiet = args.json or not sys.stderr.isatty()

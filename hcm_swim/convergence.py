@@ -6,8 +6,8 @@ a trial's steady speed and tail-angle amplitude. A *measurement* runs a shipped 
 ``[reference]`` settings (fine mesh, small timestep, tight solver), kept in
 ``benchmarks/references/<scenario>.json`` with its settings, the MuJoCo version, a digest of the
 scenario's physics and of the simulator's sources. References are made only on purpose
-(``hcm-swim bench SCENARIO --regenerate-references``); a stale one is reported, never silently
-recomputed.
+(``hcm-swim bench SCENARIO --regenerate-references``); one for other settings or a changed scenario
+is refused, one made by other sources or another MuJoCo is flagged; none is silently recomputed.
 
 Timing: a mechanism measurement runs from scratch (assembly, not from the cache, plus the snap
 experiment); a trial measurement assembles its clip first (once, outside the clock: a user runs
@@ -40,7 +40,7 @@ OUTPUTS = {
 REPRESENTATIONS = ("rod", "shell")
 
 
-class ReferenceError(RuntimeError):
+class StaleReferenceError(RuntimeError):
     """A convergence reference is missing or was made for other settings, code or MuJoCo."""
 
 
@@ -191,8 +191,8 @@ _MECHANISM_SOURCES = ("geometry", "materials", "clip_model", "assembly", "steppi
                       "scenario", "theory", "shell_clip")
 _SOURCES = {
     "mechanism": _MECHANISM_SOURCES,
-    "trial": _MECHANISM_SOURCES + ("fluid", "fish_model", "strip_body", "actuators", "swim", "analysis",
-                                   "trial_scenario"),
+    "trial": ("geometry", "materials", "clip_model", "assembly", "stepping", "scenario", "fluid", "fish_model",
+              "strip_body", "actuators", "swim", "analysis", "trial_scenario"),
 }
 
 
@@ -232,25 +232,25 @@ def compute_reference(name: str) -> dict[str, Any]:
 
 
 def load_reference(name: str) -> dict[str, Any]:
-    """The cached reference of a shipped scenario; raises ReferenceError (with the command that
-    regenerates it) if it is missing or was made with other settings, physics or MuJoCo.
+    """The cached reference of a shipped scenario; raises StaleReferenceError (with the command that
+    regenerates it) if it is missing or was made with other settings or physics.
 
-    A change of the simulator's sources only marks it ``stale_code`` (a refactoring that changes no
-    number must not force a rerun; the golden tests tell whether numbers changed)."""
+    A change of the simulator's sources marks it ``stale_code``, another MuJoCo ``stale_mujoco``
+    (a refactoring or a patch release that changes no number must not force a rerun; the golden
+    tests tell whether numbers changed)."""
     name = pathlib.Path(name).stem
     path = reference_path(name)
     hint = f"regenerate it with: hcm-swim bench {name} --regenerate-references"
     if not path.exists():
-        raise ReferenceError(f"no convergence reference for {name} ({path}); {hint}")
+        raise StaleReferenceError(f"no convergence reference for {name} ({path}); {hint}")
     record = json.loads(path.read_text())
-    if record.get("mujoco_version") != mujoco.__version__:
-        raise ReferenceError(f"the reference of {name} was made with mujoco {record.get('mujoco_version')}, "
-                             f"this is {mujoco.__version__}; {hint}")
     expected = {**dataclasses.asdict(load_any(name, reference_overrides(name)).resolution), "representation": "rod"}
     if record.get("settings") != expected:
-        raise ReferenceError(f"the reference of {name} was made at other settings than its scenario's "
+        raise StaleReferenceError(f"the reference of {name} was made at other settings than its scenario's "
                              f"[reference] table; {hint}")
     if record.get("physics_digest") != physics_digest(name):
-        raise ReferenceError(f"the scenario {name} (or its fish) changed since its reference was made; {hint}")
+        raise StaleReferenceError(f"the scenario {name} (or its fish) changed since its reference was made; {hint}")
     record["stale_code"] = record.get("code_digest") != code_digest(record["kind"])
+    # Another MuJoCo may move the numbers: reported with the results, not refused.
+    record["stale_mujoco"] = record.get("mujoco_version") != mujoco.__version__
     return record

@@ -24,7 +24,7 @@ Each panel carries, per step (all SI):
   of the added-mass forces is exactly -d/dt (1/2 m_a v_n^2) (Kirchhoff's equations of a body in
   potential flow; Lamb, Hydrodynamics, 1932, Sec. 124-126; tested in tests/test_fluid.py). Without
   them the rate-of-normal force pumped energy into the rivet's light roll about the fin chord and
-  the servo fish diverged at dt <= 0.25 ms (found by a helper's energy audit). Left out for the
+  the servo fish diverged at 0.25 ms (tethered) and 0.125 ms (free) (found by a helper's energy audit). Left out for the
   ribbon panels, whose normal is not a body's: their -m_a (n . dJ/dt qvel) n (~2e-3 N summed on
   the HCM fish, against ~3e-2 N of drag).
 * buoyancy               F = rho g V (up); the weight is MuJoCo's gravity on the body masses.

@@ -9,14 +9,16 @@ material stiffness, pressure, frequency, shape factors) and a short run:
 * trial scenarios: the fish from rest for two tail-beat periods (at least 1 s), no transient.
 
 A case is ``stable`` (ran to the end: the divergence checks of ``stepping.check`` never fired),
-``diverged`` (the error, its time and cause) or ``invalid`` (the scenario refuses the setting,
-with its message).
+``diverged`` (the error, its time and cause), ``invalid`` (the scenario refuses the setting,
+with its message) or ``failed`` (another error, e.g. a rivet that does not close).
 """
 
 from __future__ import annotations
 
 import math
 import time
+
+import mujoco
 from typing import Any, Callable, Iterable
 
 from hcm_swim import bench, convergence
@@ -89,6 +91,8 @@ def run_case(name: str, overrides: tuple[str, ...]) -> dict[str, Any]:
                 "message": str(err), "wall_s": time.perf_counter() - t0}
     except (ScenarioError, ValueError) as err:
         return {"status": "invalid", "message": str(err), "wall_s": time.perf_counter() - t0}
+    except (RuntimeError, mujoco.FatalError) as err:  # e.g. the rivet did not close in assembly
+        return {"status": "failed", "message": f"{type(err).__name__}: {err}", "wall_s": time.perf_counter() - t0}
 
 
 def _assemble(name, overrides):
@@ -135,7 +139,7 @@ def stability_map(names: Iterable[str] = bench.BENCH_SCENARIOS, quick: bool = Fa
         return rows
     import concurrent.futures
 
-    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs, initializer=bench._worker_init) as pool:
+    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
         rows = list(pool.map(_run, tasks))
     return rows
 
@@ -151,6 +155,6 @@ def format_map(rows: list[dict[str, Any]]) -> str:
         elif r["status"] == "diverged":
             result = f"DIVERGED at t = {r['time_s']:.3f} s ({r['cause']}{' at ' + r['where'] if r['where'] else ''})"
         else:
-            result = f"invalid: {r['message'][:80]}"
+            result = f"{r['status']}: {r['message'][:80]}"
         lines.append(f"  {r['scenario']:<26}{r['stress']:<11}{r['value']:<16}{result}")
     return "\n".join(lines)

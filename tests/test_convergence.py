@@ -94,7 +94,7 @@ def test_reference_settings_come_from_the_scenario():
 
 def test_bench_refuses_a_missing_reference(tmp_path, monkeypatch):
     monkeypatch.setattr(convergence, "REFERENCE_DIR", tmp_path)
-    with pytest.raises(convergence.ReferenceError, match="hcm-swim bench snap_plastic --regenerate-references"):
+    with pytest.raises(convergence.StaleReferenceError, match="hcm-swim bench snap_plastic --regenerate-references"):
         convergence.load_reference("snap_plastic")
 
 

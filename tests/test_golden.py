@@ -4,8 +4,8 @@ reference (benchmarks/references/<scenario>.json, made by `hcm-swim bench --rege
 Each output must stay within the issue's 2 % band of the reference (``bench.ERROR_BAND``), except
 where BENCHMARKS.md shows the defaults cannot reach it at an affordable cost: those are listed in
 ``KNOWN_OUTSIDE_BAND`` with the measured error, and are expected to fail (strict xfail, so that a
-fix shows up). A reference made with another MuJoCo, or for a changed scenario, fails the test
-with the command that regenerates it.
+fix shows up). A reference for a changed scenario fails the test with the command that
+regenerates it. The seven default runs take ~1.5 min.
 """
 
 import pytest
@@ -34,7 +34,9 @@ def _cases():
         for output in convergence.OUTPUTS[kind]:
             marks = []
             if (name, output) in KNOWN_OUTSIDE_BAND:
-                marks.append(pytest.mark.xfail(strict=True, reason=KNOWN_OUTSIDE_BAND[(name, output)]))
+                # raises=AssertionError: only the band check may fail, not a missing reference or a divergence.
+                marks.append(pytest.mark.xfail(strict=True, raises=AssertionError,
+                                               reason=KNOWN_OUTSIDE_BAND[(name, output)]))
             yield pytest.param(name, output, marks=marks, id=f"{name}-{output}")
 
 
