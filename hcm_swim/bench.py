@@ -87,24 +87,35 @@ def _run_point(name: str, point: Point) -> dict[str, Any]:
         return {"status": "failed", "message": f"{type(err).__name__}: {err}"}
 
 
-def run_points(tasks: list[tuple[str, Point]], jobs: int = 1,
-               progress: Callable[[str, Point, dict], None] | None = None) -> list[dict[str, Any]]:
-    """Runs ``(scenario, point)`` tasks, ``jobs`` at a time; results in task order."""
+def run_tasks(func: Callable[[Any], dict[str, Any]], tasks: list, jobs: int = 1,
+              on_result: Callable[[Any, dict[str, Any]], None] | None = None) -> list[dict[str, Any]]:
+    """``func(task)`` for every task, ``jobs`` at a time in worker processes (``func`` must be a
+    module-level function); results in task order, ``on_result(task, result)`` as each finishes."""
     results: list[dict[str, Any] | None] = [None] * len(tasks)
     if jobs <= 1:
-        for i, (name, point) in enumerate(tasks):
-            results[i] = _run_point(name, point)
-            if progress:
-                progress(name, point, results[i])
+        for i, task in enumerate(tasks):
+            results[i] = func(task)
+            if on_result:
+                on_result(task, results[i])
         return results  # type: ignore[return-value]
     with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
-        futures = {pool.submit(_run_point, name, point): i for i, (name, point) in enumerate(tasks)}
+        futures = {pool.submit(func, task): i for i, task in enumerate(tasks)}
         for future in concurrent.futures.as_completed(futures):
             i = futures[future]
             results[i] = future.result()
-            if progress:
-                progress(tasks[i][0], tasks[i][1], results[i])
+            if on_result:
+                on_result(tasks[i], results[i])
     return results  # type: ignore[return-value]
+
+
+def _run_point_task(task: tuple[str, Point]) -> dict[str, Any]:
+    return _run_point(*task)
+
+
+def run_points(tasks: list[tuple[str, Point]], jobs: int = 1,
+               progress: Callable[[str, Point, dict], None] | None = None) -> list[dict[str, Any]]:
+    """Runs ``(scenario, point)`` tasks, ``jobs`` at a time; results in task order."""
+    return run_tasks(_run_point_task, tasks, jobs, progress and (lambda task, result: progress(*task, result)))
 
 
 def pareto_front(points: list[dict[str, Any]]) -> None:

@@ -130,18 +130,11 @@ def stability_map(names: Iterable[str] = bench.BENCH_SCENARIOS, quick: bool = Fa
                   progress: Callable | None = None) -> list[dict[str, Any]]:
     """Runs the stress cases of the scenarios, ``jobs`` at a time; one row per case."""
     tasks = [(name, stress, value, overrides) for name in names for stress, value, overrides in cases(name, quick)]
-    if jobs <= 1:
-        rows = []
-        for task in tasks:
-            rows.append(_run(task))
-            if progress:
-                progress(task[0], bench.Point(f"{task[1]} {task[2]}"), {"status": rows[-1]["status"]})
-        return rows
-    import concurrent.futures
 
-    with concurrent.futures.ProcessPoolExecutor(max_workers=jobs) as pool:
-        rows = list(pool.map(_run, tasks))
-    return rows
+    def report(task, row) -> None:
+        progress(task[0], bench.Point(f"{task[1]} {task[2]}"), {"status": row["status"]})
+
+    return bench.run_tasks(_run, tasks, jobs, report if progress else None)
 
 
 def format_map(rows: list[dict[str, Any]]) -> str:
