@@ -1,12 +1,15 @@
-"""Tables of the documentation generated from runs, so that they cannot go stale: the results
-table of docs/swimming.md is written between the markers
+"""Tables of the documentation generated from runs, so that they cannot go stale. Each is written
+between a pair of markers in docs/swimming.md,
 
-    <!-- BEGIN generated: reproduce -->
-    <!-- END generated: reproduce -->
+    <!-- BEGIN generated: NAME -->
+    <!-- END generated: NAME -->
 
-from ``hcm-swim reproduce --json`` (``report.reproduce_table``) by
-``python scripts/update_doc_tables.py``; tests/test_doc_tables.py runs the three trials and fails,
-naming that command, when the committed table differs from what the model gives now.
+* ``reproduce``: the results table, from ``hcm-swim reproduce --json`` (``report.reproduce_table``),
+  by ``python scripts/update_doc_tables.py``; tests/test_doc_tables.py runs the three trials and
+  fails, naming that command, when the committed table differs from what the model gives now.
+* ``sensitivity``: one change at a time, by ``python examples/sensitivity_study.py --update-docs``
+  (~20 min). Its baseline speeds are printed to four digits and the same test checks them against
+  the three trials it runs: a model change that moves a baseline marks the whole table stale.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ import re
 from typing import Any
 
 MARK = "reproduce"
+SENSITIVITY = "sensitivity"
 _BLOCK = re.compile(r"(<!-- BEGIN generated: (?P<name>[\w-]+) -->\n)(?P<body>.*?)(<!-- END generated: (?P=name) -->)",
                     re.S)
 
@@ -44,6 +48,40 @@ def reproduce_markdown(table: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def sensitivity_markdown(rows: list[dict[str, Any]]) -> str:
+    """The sensitivity study's rows (examples/sensitivity_study.py) as one table: a row per change,
+    a column per trial with its speed [cm/s] and the change from that trial's baseline."""
+    trials = list(dict.fromkeys(r["trial"] for r in rows))
+    labels = list(dict.fromkeys(r["label"] for r in rows))
+    cell = {(r["trial"], r["label"]): r for r in rows}
+    lines = ["| change | " + " | ".join(f"{t} cm/s (change)" for t in trials) + " |",
+             "|---|" + "---|" * len(trials)]
+    for label in labels:
+        cells = []
+        for t in trials:
+            r = cell.get((t, label))
+            if r is None:
+                cells.append("-")
+            elif "error" in r:
+                cells.append("diverged" if "diverge" in r["error"] else "refused")
+            elif label == "baseline":
+                cells.append(f"{r['speed_cm_s']:.4g}" + ("" if r["steady"] else " (not steady)"))
+            else:
+                cells.append(f"{r['speed_cm_s']:.3g} ({100 * r['speed_change']:+.0f} %)"
+                             + ("" if r["steady"] else ", not steady"))
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def sensitivity_baselines(body: str) -> dict[str, str]:
+    """The baseline speeds [cm/s], as printed, of a sensitivity block: trial name -> text."""
+    lines = [line for line in body.splitlines() if line.startswith("|")]
+    trials = [c.strip().split(" ")[0] for c in lines[0].strip("|").split("|")[1:]]
+    base = next(line for line in lines if line.startswith("| baseline |"))
+    values = [c.strip().split(" ")[0] for c in base.strip("|").split("|")[1:]]
+    return dict(zip(trials, values))
+
+
 def generated_block(text: str, name: str = MARK) -> str:
     """The body between a document's markers for ``name``."""
     for match in _BLOCK.finditer(text):
@@ -58,12 +96,12 @@ def with_block(text: str, body: str, name: str = MARK) -> str:
     return _BLOCK.sub(lambda m: m.group(1) + body + m.group(4) if m["name"] == name else m.group(0), text)
 
 
-def update(path: pathlib.Path, table: dict[str, Any]) -> bool:
-    """Rewrites the reproduce block of ``path``; True where it changed."""
+def update(path: pathlib.Path, body: str, name: str = MARK) -> bool:
+    """Rewrites the ``name`` block of ``path`` with ``body``; True where it changed."""
     from hcm_swim import files
 
     text = path.read_text()
-    new = with_block(text, reproduce_markdown(table))
+    new = with_block(text, body, name)
     if new != text:
         files.write_bytes(path, new.encode())
     return new != text

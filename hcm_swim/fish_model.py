@@ -5,8 +5,9 @@ at the origin and the arms towards +x; the fish swims towards -x, z is up and y 
 ``head`` body sits at the origin with the core at its rear face; the head's geometry extends
 forwards (-x). In water the head is free in the horizontal plane (slides ``head_x``, ``head_y``
 and hinge ``head_yaw``): both pneumatic fish swim trimmed to neutral buoyancy (ballast) and the
-servo fish floats, so heave, pitch and roll are left out (docs/swimming.md). ``tethered`` fixes the
-head (the kinematics experiments).
+servo fish floats, so heave, pitch and roll are left out by default; ``head.motion = "free"`` adds
+them under gravity and buoyancy (docs/swimming.md, "Heave, pitch and roll", measures what they
+change). ``tethered`` fixes the head (the kinematics experiments).
 
 The actuators act on the fixed tendon ``core_push``, the mean lateral (y) slide of the two core
 ends (kinks) in the head frame, with their reaction on the head:
@@ -44,12 +45,25 @@ class HeadDesign:
     Attributes:
       length_m, width_m, height_m: ellipsoid axes (full lengths).
       mass_kg: head with everything inside (ballast, electronics, actuator bodies).
+      motion: "planar" (slides x, y and yaw: the fish held in its horizontal plane) or "free"
+        (also heave, pitch and roll, under gravity and buoyancy, the fish trimmed neutral).
+      mass_centre_below_m: how far the cast ballast puts the head's centre of mass below its
+        centre of buoyancy (the ellipsoid's centre) [m]; acts only with motion = "free".
     """
 
     length_m: float
     width_m: float
     height_m: float
     mass_kg: float
+    motion: str = "planar"
+    mass_centre_below_m: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.motion not in ("planar", "free"):
+            raise InputError(f"head.motion must be 'planar' or 'free', got {self.motion!r}")
+        if not (math.isfinite(self.mass_centre_below_m) and 0.0 <= self.mass_centre_below_m < self.height_m / 2):
+            raise InputError(f"head.mass_centre_below_mm must be >= 0 and inside the head (below "
+                             f"{self.height_m / 2 * 1e3:g} mm), got {self.mass_centre_below_m * 1e3:g}")
 
     @property
     def volume_m3(self) -> float:
@@ -513,17 +527,24 @@ def _add_head(world: mujoco.MjsBody, design: FishDesign, tethered: bool) -> mujo
 
 
 def _dress_head(head: mujoco.MjsBody, design: FishDesign, tethered: bool) -> None:
-    """The head's planar joints (unless tethered), its ellipsoid's inertia and its picture. In
-    water the head is free in the horizontal plane (slides ``head_x``, ``head_y``, hinge
-    ``head_yaw``); ``tethered`` fixes it."""
+    """The head's joints (unless tethered), its ellipsoid's inertia and its picture. In water the
+    head is free in the horizontal plane (slides ``head_x``, ``head_y``, hinge ``head_yaw``);
+    ``head.motion = "free"`` adds the slide ``head_z`` and the hinges ``head_pitch`` (about y) and
+    ``head_roll`` (about x), and lowers the head's centre of mass by ``mass_centre_below_m``;
+    ``tethered`` fixes it."""
+    h = design.head
     if not tethered:
         head.add_joint(name="head_x", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[1, 0, 0])
         head.add_joint(name="head_y", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 1, 0])
+        if h.motion == "free":
+            head.add_joint(name="head_z", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1])
         head.add_joint(name="head_yaw", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
-    h = design.head
+        if h.motion == "free":
+            head.add_joint(name="head_pitch", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 1, 0])
+            head.add_joint(name="head_roll", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[1, 0, 0])
     head.explicitinertial = True
     head.mass = h.mass_kg
-    head.ipos = [-h.length_m / 2, 0, 0]
+    head.ipos = [-h.length_m / 2, 0, -h.mass_centre_below_m if h.motion == "free" else 0.0]
     head.inertia = [h.mass_kg * ((h.width_m / 2) ** 2 + (h.height_m / 2) ** 2) / 5,
                     h.mass_kg * ((h.length_m / 2) ** 2 + (h.height_m / 2) ** 2) / 5, h.yaw_inertia_kg_m2]
     head.add_geom(name="head", type=mujoco.mjtGeom.mjGEOM_ELLIPSOID, pos=[-h.length_m / 2, 0, 0],
@@ -640,4 +661,53 @@ def _panels(clip: ClipModel, design: FishDesign, water: fluid.Water, coeffs: Flu
         head, np.array([[-h.length_m / 2, 0.0, 0.0]]), np.array([[1.0, 0.0, 0.0]]),
         coeffs.head_surge_drag * frontal, 0.0, h.length_m,
         coeffs.head_surge_added_mass * water.density_kg_m3 * h.volume_m3, 0.0, "head"))
+    if h.motion == "free":
+        if getattr(clip, "ribbon", "flex") != "articulated":
+            raise InputError("head.motion = 'free' takes the articulated ribbon (clip.ribbon = 'articulated')")
+        sets += _free_head_panels(m, design, water, coeffs, head_strips, fluid.PanelSet.concatenate(sets))
     return fluid.PanelSet.concatenate(sets)
+
+
+def _free_head_panels(m: mujoco.MjModel, design: FishDesign, water: fluid.Water, coeffs: FluidCoefficients,
+                      head_strips: int, others: fluid.PanelSet) -> list[fluid.PanelSet]:
+    """The head's panels that act only when it heaves, pitches and rolls (``head.motion = "free"``).
+
+    * Heave strips: the same cross-flow strips as in sway, turned to the vertical: drag on the
+      plan-view width, added mass rho pi a^2 per length with a the half width (the section's extent
+      normal to the motion). They sit in two rows at y = +-w/4 (half each), so that roll meets
+      them too (the sway strips lie on the axis and resist no roll).
+    * Buoyancy: both paper fish are trimmed with cast ballast (the pneumatic fish swims submerged;
+      the servo fish floats just under the surface, which is not modelled), so the head displaces
+      what makes the whole model neutral, total mass / rho minus what the ribbon and fin displace,
+      on its axis where the fish floats level (below), ``mass_centre_below_m`` above the head's
+      centre of mass (the ballast's righting moment in roll and pitch)."""
+    h = design.head
+    head = m.body("head").id
+    xs = np.linspace(-h.length_m, 0.0, head_strips + 1)
+    xm, dx = 0.5 * (xs[1:] + xs[:-1]), np.diff(xs)
+    rel = (xm + h.length_m / 2) / (h.length_m / 2)
+    shape = np.sqrt(np.clip(1.0 - rel**2, 0.0, 1.0))
+    width, height = h.width_m * shape, h.height_m * shape
+    sets = []
+    for side in (-1.0, 1.0):
+        sets.append(fluid.rigid_panels(
+            head, np.column_stack([xm, side * h.width_m / 4 + 0 * xm, 0 * xm]), np.tile([0.0, 0.0, 1.0], (head_strips, 1)),
+            0.5 * coeffs.head_lateral_drag * width * dx, 0.0, h.length_m,
+            0.5 * fluid.strip_added_mass_kg(water, width, dx), 0.0, "head"))
+    rho = water.density_kg_m3
+    displaced = float(m.body_mass.sum()) / rho - float(others.volume_m3.sum())
+    if displaced <= 0:
+        raise InputError(f"fish {design.name!r}: its ribbon and fin alone displace more water than the whole "
+                         f"fish weighs, so no ballast trims it neutral; use head.motion = 'planar'")
+    # Trimmed level: the head's centre of buoyancy lies along the axis where the whole fish's centre
+    # of buoyancy comes directly above its centre of mass (moments about the head frame's y axis, in
+    # the flat, unassembled build; the ballast is placed so that the fish floats level at rest).
+    data = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, data)
+    mass_x = float(m.body_mass @ data.xipos[:, 0])
+    others_x = float(sum(v * (data.xpos[b] + data.xmat[b].reshape(3, 3) @ q)[0]
+                         for b, q, v in zip(others.body, others.local_point, others.volume_m3) if v > 0))
+    buoyancy_x = (mass_x / rho - others_x) / displaced
+    sets.append(fluid.rigid_panels(head, np.array([[buoyancy_x, 0.0, 0.0]]), np.array([[0.0, 0.0, 1.0]]),
+                                   0.0, 0.0, h.length_m, 0.0, displaced, "head"))
+    return sets

@@ -4,7 +4,7 @@ A fish lives in ``models/<fish>/fish.toml`` (what the robot is):
 
     [fish]      body_length_mm, mass_g, prestressed
     [clip]      the ribbon, as in a mechanism scenario (theta_deg, gamma_s, ...)
-    [head]      length_mm, width_mm, height_mm
+    [head]      length_mm, width_mm, height_mm, motion ("planar" or "free"), mass_centre_below_mm
     [fin]       chord_mm, root_span_mm, tip_span_mm, thickness_mm, material
     [actuator]  kind = "pneumatic": chamber_area_mm2, lever_mm, length_mm, bending_stiffness_n_m2, and
                   flow_model = "first_order": fill_time_s, vent_time_s, or
@@ -55,7 +55,8 @@ _FISH_SECTIONS: dict[str, dict[str, Any]] = {
     "clip": _CLIP_KEYS,
     "strip": {"length_mm": float, "width_mm": float, "thickness_mm": float, "material": str},
     "material": _MATERIAL_KEYS,
-    "head": {"length_mm": float, "width_mm": float, "height_mm": float},
+    "head": {"length_mm": float, "width_mm": float, "height_mm": float, "motion": str,
+             "mass_centre_below_mm": float},
     "fin": {"chord_mm": float, "root_span_mm": float, "tip_span_mm": float, "thickness_mm": float,
             "material": str, "stiffness_scale": float},
     "actuator": {"kind": str, "chamber_area_mm2": float, "lever_mm": float, "length_mm": float,
@@ -251,7 +252,8 @@ def design_from_tables(name: str, tables: dict[str, Any]) -> FishDesign:
     mass = fish["mass_g"] * 1e-3
     design = FishDesign(name, geometry, material, fish.get("prestressed", strip is None),
                         HeadDesign(head_t["length_mm"] * 1e-3, head_t["width_mm"] * 1e-3,
-                                   head_t["height_mm"] * 1e-3, 1.0),
+                                   head_t["height_mm"] * 1e-3, 1.0, head_t.get("motion", "planar"),
+                                   head_t.get("mass_centre_below_mm", 0.0) * 1e-3),
                         fin, actuator, fish["body_length_mm"] * 1e-3, mass, options, strip)
     head_mass = mass - design.ribbon_mass_kg - fin.mass_kg
     if head_mass <= 0:

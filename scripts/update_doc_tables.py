@@ -1,6 +1,8 @@
 """Regenerates the generated tables of the documentation (hcm_swim/doc_tables.py) from the model:
 
     .venv/bin/python scripts/update_doc_tables.py       # runs the three trials (~40 s)
+
+(The sensitivity table: ``python examples/sensitivity_study.py --update-docs``, ~20 min.)
 """
 
 import pathlib
@@ -19,7 +21,7 @@ def main() -> int:
     for name in REPRODUCE_SCENARIOS:
         scenario = load_trial_scenario(name)
         records.append(trial_record(scenario, run_trial_scenario(scenario)))
-    changed = doc_tables.update(DOC, reproduce_table(records))
+    changed = doc_tables.update(DOC, doc_tables.reproduce_markdown(reproduce_table(records)))
     print(f"{DOC}: {'updated' if changed else 'unchanged'}")
     return 0
 

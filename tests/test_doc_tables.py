@@ -30,5 +30,22 @@ def test_the_swimming_results_table_is_the_models():
         scenario = load_trial_scenario(name)
         records.append(trial_record(scenario, run_trial_scenario(scenario)))
     expected = doc_tables.reproduce_markdown(reproduce_table(records))
-    assert doc_tables.generated_block(DOC.read_text()) == expected, (
+    text = DOC.read_text()
+    assert doc_tables.generated_block(text) == expected, (
         "docs/swimming.md's results table is stale: run `python scripts/update_doc_tables.py`")
+    # The sensitivity table's baseline row is these same trials: a model that moves one of them
+    # has moved the table.
+    baselines = doc_tables.sensitivity_baselines(doc_tables.generated_block(text, doc_tables.SENSITIVITY))
+    assert baselines == {r["name"]: f"{r['speed_cm_s']:.4g}" for r in records}, (
+        "docs/swimming.md's sensitivity table is stale: run `python examples/sensitivity_study.py --update-docs`")
+
+
+def test_the_sensitivity_table_renders_its_rows():
+    rows = [{"trial": "a", "label": "baseline", "speed_cm_s": 10.0, "steady": True, "speed_change": 0.0},
+            {"trial": "a", "label": "x", "speed_cm_s": 12.0, "steady": False, "speed_change": 0.2},
+            {"trial": "b", "label": "baseline", "speed_cm_s": 5.125, "steady": False, "speed_change": 0.0},
+            {"trial": "b", "label": "x", "error": "diverged at t = 1 s", "speed_change": None}]
+    body = doc_tables.sensitivity_markdown(rows)
+    assert body.splitlines()[2] == "| baseline | 10 | 5.125 (not steady) |"
+    assert body.splitlines()[3] == "| x | 12 (+20 %), not steady | diverged |"
+    assert doc_tables.sensitivity_baselines(body) == {"a": "10", "b": "5.125"}

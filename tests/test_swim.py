@@ -285,3 +285,64 @@ def test_trial_stops_once_steady_and_says_so():
     assert start + 3 * period - 1e-9 <= r.time_s[-1] < start + 3 * period + 2000 * s.resolution.timestep_s + 1e-9
     assert r.summary.periods >= 3
     assert r.trailing_edge_xy_m.shape == r.head_xy_m.shape
+
+
+def _free_head_forces(name, roll_deg, mass_centre_below_mm):
+    """The flat (unassembled) fish with a free head, at rest with its head rolled: the generalized
+    forces of gravity and the water (buoyancy only, at rest) on each head joint, and the roll
+    moment that weight and buoyancy give in closed form for the rolled positions of the unrolled
+    build's centres of mass and of the displaced volumes, -g sum (m_i - rho V_i) y_i'."""
+    from hcm_swim.fish_model import build_fish
+
+    s = _short(name, "head.motion=free", f"head.mass_centre_below_mm={mass_centre_below_mm}")
+    fish = build_fish(s.design, s.resolution, water=s.water, coefficients=s.coefficients)
+    model = fish.model
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    p = fish.panels
+    volume_at = np.array([data.xpos[b] + data.xmat[b].reshape(3, 3) @ q for b, q in zip(p.body, p.local_point)])
+    phi = math.radians(roll_deg)
+    rolled_y = lambda yz: yz[:, 0] * math.cos(phi) - yz[:, 1] * math.sin(phi)  # noqa: E731
+    expected = -9.81 * (model.body_mass @ rolled_y(data.xipos[:, 1:])
+                        - s.water.density_kg_m3 * p.volume_m3 @ rolled_y(volume_at[:, 1:]))
+    data.qpos[model.joint("head_roll").qposadr[0]] = phi
+    mujoco.mj_forward(model, data)
+    fm = fluid.FluidModel(model, fish.panels, s.water, s.terms, lateral_body=fish.head_id,
+                          trailing_edge=fish.trailing_edge)
+    fm.apply(data)
+    total = data.qfrc_applied - data.qfrc_bias  # bias: gravity (no velocity, no Coriolis)
+    forces = {j: float(total[model.joint(j).dofadr[0]]) for j in ("head_z", "head_pitch", "head_roll")}
+    return s, forces, float(expected)
+
+
+@pytest.mark.parametrize("name", TRIALS)
+def test_free_head_is_trimmed_neutral_and_level(name):
+    # head.motion = "free": the head's displaced volume makes the whole fish neutral and its centre
+    # of buoyancy puts the fish level, so at rest there is no vertical force and no pitching moment
+    # (to round-off of the sums: 1e-9 N against the fish's ~0.4-1.2 N weight, 1e-10 N m).
+    s, f, _ = _free_head_forces(name, 0.0, 10.0)
+    assert abs(f["head_z"]) < 1e-9
+    assert abs(f["head_pitch"]) < 1e-10
+
+
+def test_free_head_ballast_rights_the_fish_in_roll():
+    # The roll moment at rest is that of weight and buoyancy on the rolled build, to round-off (1e-9
+    # relative); it is dominated by the ballast, -m_head g d sin(phi) (within 1 %: the rivet sits
+    # 0.38 mm off the axis and the trapezoid fin's mass centre below it).
+    for d_mm in (2.0, 10.0):
+        s, f, expected = _free_head_forces("fig4_servo", 10.0, d_mm)
+        assert f["head_roll"] == pytest.approx(expected, rel=1e-9)
+        ballast = -s.design.head.mass_kg * 9.81 * d_mm * 1e-3 * math.sin(math.radians(10.0))
+        assert f["head_roll"] == pytest.approx(ballast, rel=1e-2)
+        assert f["head_roll"] * d_mm < 0  # righting, not capsizing
+        assert abs(f["head_z"]) < 1e-9  # still neutral when rolled
+
+
+def test_free_head_changes_the_speed_by_under_two_percent():
+    # Issue 12, item 7: the shipped fish keep their head planar only while heave, pitch and roll
+    # move the speed by less than 2 % (docs/swimming.md, benchmarks/head_motion.py for all three).
+    # The servo fish, whose trailing edge moves the most vertically, over a short steady trial.
+    planar = _run(_short("fig4_servo", "trial.duration_s=2.7"))
+    free = _run(_short("fig4_servo", "trial.duration_s=2.7", "head.motion=free", "head.mass_centre_below_mm=10"))
+    assert free.summary.speed_bl_s == pytest.approx(planar.summary.speed_bl_s, rel=0.02)
+    assert free.summary.speed_bl_s != planar.summary.speed_bl_s  # the head did move out of its plane
