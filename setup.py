@@ -1,4 +1,4 @@
-"""Builds hcm-swim's water plugin (hcm_swim/native, a MuJoCo engine plugin in C).
+"""Builds hcm-swim's water plugin (hcm_swim/water/native, a MuJoCo engine plugin in C).
 
 Everything else about the package is in pyproject.toml. The plugin is compiled against the
 headers (``mujoco/include``) and the shared library (``libmujoco.so.*``) of an installed mujoco
@@ -11,7 +11,7 @@ library's name carries the full version, ``libmujoco.so.4.0.1``). Which wheel:
 * otherwise the build environment's: ``[build-system] requires`` names mujoco with the same
   specifier as the runtime dependency, so a fresh environment resolves both to the same release.
 
-``hcm_swim/water_plugin.py`` checks at load time that the library was built for the running MuJoCo
+``hcm_swim/water/water_plugin.py`` checks at load time that the library was built for the running MuJoCo
 and says how to rebuild it if not.
 """
 
@@ -28,7 +28,7 @@ import sys
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
-NATIVE = "hcm_swim/native"
+NATIVE = "hcm_swim/water/native"
 PLUGIN = Extension(
     "hcm_swim._water_plugin",
     sources=[f"{NATIVE}/water.c", f"{NATIVE}/water_config.c", f"{NATIVE}/register.c"],

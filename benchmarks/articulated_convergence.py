@@ -17,7 +17,7 @@ import sys
 import time
 
 import hcm_swim
-from hcm_swim.articulated import linear_stability_limit_s
+from hcm_swim.ribbon.articulated import linear_stability_limit_s
 
 KEYS = ("psi_l_deg", "snap_time_s", "limb_snap_time_s", "swing_time_s", "limb_swing_time_s", "peak_tip_speed_deg_s",
         "peak_limb_speed_deg_s",

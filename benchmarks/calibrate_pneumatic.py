@@ -4,7 +4,7 @@
     python benchmarks/calibrate_pneumatic.py [--initial 0.02] [--set section.key=value ...] [--out FILE]
 
 One reference-fish trial per evaluation (~4-6 s each on this 2-core machine; ~10 evaluations).
-Only this actuator constant is fitted, and only to tail kinematics (hcm_swim/calibration.py); copy
+Only this actuator constant is fitted, and only to tail kinematics (hcm_swim/study/calibration.py); copy
 the fitted value into both pneumatic fish files' actuator.sonic_conductance_l_s_bar.
 """
 
@@ -14,8 +14,8 @@ import argparse
 import json
 import sys
 
-from hcm_swim import calibration
-from hcm_swim.report import write_json
+from hcm_swim.study import calibration
+from hcm_swim.outputs.report import write_json
 
 
 def main(argv=None) -> int:

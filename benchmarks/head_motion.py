@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from hcm_swim.api import run_trial_scenario
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 TRIALS = ("fig3_pneumatic_hcm", "fig3_pneumatic_reference", "fig4_servo")
 

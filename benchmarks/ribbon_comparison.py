@@ -23,7 +23,7 @@ import sys
 import time
 
 import hcm_swim
-from hcm_swim import convergence
+from hcm_swim.study import convergence
 
 FLEX = {
     "hcm_pneumatic_body": ["sim.elements=40", "sim.timestep_s=1e-3"],

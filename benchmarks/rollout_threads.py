@@ -24,7 +24,7 @@ import numpy as np
 from mujoco import rollout
 
 import hcm_swim  # noqa: F401 - registers the hcm.water plugin
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 MODELS = pathlib.Path(__file__).resolve().parent.parent / "models"
 

@@ -39,8 +39,9 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from hcm_swim import fluid, swim, water_plugin
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.water import fluid, water_plugin
+from hcm_swim.trial import swim
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 FISH = ("fig3_pneumatic_hcm", "fig3_pneumatic_reference", "fig4_servo")
 BURST_STEPS = 10  # steps per burst from one recorded state
@@ -193,8 +194,8 @@ def skipped(name: str, duration: float, repeats: int) -> None:
     s0 = base.summary
     rows = [("as shipped (plugin, rollout, record every 0.5 ms)", base_wall, s0)]
     tmp = pathlib.Path(tempfile.mkdtemp())
-    from hcm_swim.render import VideoObserver, VideoSettings
-    from hcm_swim.rerun_log import RerunLogger
+    from hcm_swim.outputs.render import VideoObserver, VideoSettings
+    from hcm_swim.outputs.rerun_log import RerunLogger
 
     off = lambda **kw: dataclasses.replace(scenario.terms, **kw)  # noqa: E731
     cases = [

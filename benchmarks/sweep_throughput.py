@@ -23,7 +23,8 @@ import time
 
 import numpy as np
 
-from hcm_swim import executors, sweep, sweep_spec
+from hcm_swim.study import executors, sweep
+from hcm_swim.scenario import sweep_spec
 
 
 def spec_for(points: int, scenario: str) -> sweep_spec.SweepSpec:

@@ -26,9 +26,11 @@ import mujoco
 import numpy as np
 
 import hcm_swim
-from hcm_swim import fluid, stepping, swim, water_plugin
-from hcm_swim.actuators import PneumaticDrive, ServoDrive
-from hcm_swim.fish_model import PneumaticActuator
+from hcm_swim.water import fluid, water_plugin
+from hcm_swim import stepping
+from hcm_swim.trial import swim
+from hcm_swim.fish.actuators import PneumaticDrive, ServoDrive
+from hcm_swim.fish.fish_model import PneumaticActuator
 
 FISH = ("fig3_pneumatic_hcm", "fig3_pneumatic_reference", "fig4_servo")
 INTEGRATION = mujoco.mjtState.mjSTATE_INTEGRATION

@@ -18,7 +18,8 @@ import json
 import numpy as np
 
 import hcm_swim
-from hcm_swim import analysis, envs
+from hcm_swim.trial import analysis
+from hcm_swim import envs
 
 
 def run(scenario_name: str, overrides: list[str]) -> dict:

@@ -8,7 +8,7 @@ the articulated ribbon, its rivet closed, with the keyframes ``assembled`` and
 import pathlib
 
 import hcm_swim
-from hcm_swim.assembly import export_mjcf
+from hcm_swim.ribbon.assembly import export_mjcf
 
 MODELS = pathlib.Path(__file__).resolve().parent.parent / "models"
 

@@ -7,9 +7,9 @@ each carries its water (the hcm.water plugin) and its drive's control range.
 
 import pathlib
 
-from hcm_swim.export import export_fish
-from hcm_swim.swim import prepare
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.fish.export import export_fish
+from hcm_swim.trial.swim import prepare
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 MODELS = pathlib.Path(__file__).resolve().parent.parent / "models"
 

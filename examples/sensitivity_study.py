@@ -8,8 +8,9 @@ from the repository root:
 
     .venv/bin/python examples/sensitivity_study.py --out sensitivity.json --update-docs
 
-(~65 trials, ~20 minutes on a 2-core machine). ``--update-docs`` rewrites the generated
-"sensitivity" block of docs/swimming.md (hcm_swim/doc_tables.py); tests/test_doc_tables.py
+(~65 trials, ~20 minutes on a 2-core machine; the rows with a free head, heave, pitch and
+roll, are those of docs/swimming.md's "Heave, pitch and roll"). ``--update-docs`` rewrites the generated
+"sensitivity" block of docs/swimming.md (hcm_swim/outputs/doc_tables.py); tests/test_doc_tables.py
 checks that block's baseline row against the model as it is.
 """
 
@@ -19,17 +20,18 @@ import argparse
 import pathlib
 
 import hcm_swim
-from hcm_swim import doc_tables
+from hcm_swim.outputs import doc_tables
 from hcm_swim.errors import HcmSwimError
-from hcm_swim.report import REPRODUCE_SCENARIOS, trial_record, write_json
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.outputs.report import REPRODUCE_SCENARIOS, trial_record, write_json
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 DOC = pathlib.Path(__file__).resolve().parent.parent / "docs" / "swimming.md"
 
 COMMON = [
     ("dt halved", ["sim.timestep_s={dt_half}"]),
-    # (the stable step falls with the square of the element length: doubling them needs dt / 4)
-    ("elements doubled, dt quartered", ["sim.elements={elements_x2}", "sim.timestep_s={dt_quarter}"]),
+    # (the stable step falls with the square of the element length: doubling them needs dt / 4,
+    # and the reference strip's rivet a little more)
+    ("elements doubled, dt / 5", ["sim.elements={elements_x2}", "sim.timestep_s={dt_fifth}"]),
     ("solver 1000 iterations", ["sim.solver_iterations=1000"]),
     ("head free: heave, pitch, roll (centre of mass 10 mm low)", ["head.motion=free", "head.mass_centre_below_mm=10"]),
     ("head free (centre of mass 20 mm low)", ["head.motion=free", "head.mass_centre_below_mm=20"]),
@@ -68,7 +70,7 @@ CLIP = [("ribbon width 15 -> 20 mm", ["clip.width_mm=20"])]
 def rows_for(name: str) -> list[tuple[str, list[str]]]:
     s = load_trial_scenario(name)
     raw = s.raw
-    fill = {"dt_half": s.resolution.timestep_s / 2, "dt_quarter": s.resolution.timestep_s / 4, "elements_x2": 2 * s.resolution.elements,
+    fill = {"dt_half": s.resolution.timestep_s / 2, "dt_fifth": s.resolution.timestep_s / 5, "elements_x2": 2 * s.resolution.elements,
             "tip75": 0.75 * s.design.fin.tip_span_m * 1e3, "chord75": 0.75 * s.design.fin.chord_m * 1e3,
             "hw15": 1.5 * s.design.head.width_m * 1e3, "hl13": 1.3 * s.design.head.length_m * 1e3}
     rows = list(COMMON)

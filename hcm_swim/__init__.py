@@ -18,26 +18,26 @@ import os
 
 # Headless rendering: MuJoCo picks its OpenGL backend when it is imported. Default to EGL (a GPU,
 # or Mesa's software rasteriser) where libEGL exists and the user has not chosen; without it MuJoCo
-# imports as usual and rendering reports what to install (hcm_swim/render.py).
+# imports as usual and rendering reports what to install (hcm_swim/outputs/render.py).
 if "MUJOCO_GL" not in os.environ and ctypes.util.find_library("EGL"):
     os.environ["MUJOCO_GL"] = "egl"
 
 from hcm_swim.api import run_mechanism_scenario, run_trial_scenario, scenario_theory
-from hcm_swim.fish_model import FishDesign, FluidCoefficients, build_fish
-from hcm_swim.fluid import FluidModel, FluidTerms, Water
-from hcm_swim.swim import Drive, TrialResult, TrialSettings, run_trial
-from hcm_swim.trial_scenario import TrialScenario, load_trial_scenario
-from hcm_swim.assembly import AssembledState, AssemblySettings, assemble
-from hcm_swim.clip_model import ClipModel, ClipOptions, Resolution, build_clip
-from hcm_swim.geometry import RectangularSection, RibbonGeometry
-from hcm_swim.materials import MATERIALS, Material, material_by_name
-from hcm_swim.mechanism import MechanismResult, SnapSettings, run_mechanism
+from hcm_swim.fish.fish_model import FishDesign, FluidCoefficients, build_fish
+from hcm_swim.water.fluid import FluidModel, FluidTerms, Water
+from hcm_swim.trial.swim import Drive, TrialResult, TrialSettings, run_trial
+from hcm_swim.scenario.trial_scenario import TrialScenario, load_trial_scenario
+from hcm_swim.ribbon.assembly import AssembledState, AssemblySettings, assemble
+from hcm_swim.ribbon.clip_model import ClipModel, ClipOptions, Resolution, build_clip
+from hcm_swim.ribbon.geometry import RectangularSection, RibbonGeometry
+from hcm_swim.ribbon.materials import MATERIALS, Material, material_by_name
+from hcm_swim.trial.mechanism import MechanismResult, SnapSettings, run_mechanism
 from hcm_swim.scenario import MechanismScenario, ScenarioError, load_scenario
 from hcm_swim.stepping import SimulationDiverged
-from hcm_swim.theory import DesignMap, TheoryResult, design_map, theory
-from hcm_swim import water_plugin
+from hcm_swim.ribbon.theory import DesignMap, TheoryResult, design_map, theory
+from hcm_swim.water import water_plugin
 
-# The water model in C (an engine plugin, hcm_swim/native): registered with MuJoCo once, here, so
+# The water model in C (an engine plugin, hcm_swim/water/native): registered with MuJoCo once, here, so
 # that models carrying an hcm.water instance compile. A missing or mismatched build is reported,
 # in one line, only where the plugin is used (water_plugin.register); the Python model still works.
 water_plugin.available()

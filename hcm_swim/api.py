@@ -5,11 +5,11 @@ from __future__ import annotations
 import pathlib
 from typing import Callable, Sequence
 
-from hcm_swim.mechanism import MechanismResult, run_mechanism
+from hcm_swim.trial.mechanism import MechanismResult, run_mechanism
 from hcm_swim.scenario import MechanismScenario, load_scenario
-from hcm_swim.swim import TrialResult, run_trial
-from hcm_swim.theory import TheoryResult, theory
-from hcm_swim.trial_scenario import TrialScenario, load_trial_scenario
+from hcm_swim.trial.swim import TrialResult, run_trial
+from hcm_swim.ribbon.theory import TheoryResult, theory
+from hcm_swim.scenario.trial_scenario import TrialScenario, load_trial_scenario
 
 
 def scenario_theory(scenario: MechanismScenario) -> TheoryResult:

@@ -15,13 +15,13 @@ import mujoco
 import numpy as np
 
 from hcm_swim.api import run_mechanism_scenario, run_trial_scenario, scenario_theory
-from hcm_swim.report import (REPRODUCE_SCENARIOS, format_reproduce, format_trial, json_safe, reproduce_table,
+from hcm_swim.outputs.report import (REPRODUCE_SCENARIOS, format_reproduce, format_trial, json_safe, reproduce_table,
                              trial_record, write_json, write_trial)
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 from hcm_swim.scenario import MechanismScenario, ScenarioError, load_scenario
 from hcm_swim import stepping
 from hcm_swim.errors import HcmSwimError
-from hcm_swim.theory import design_map
+from hcm_swim.ribbon.theory import design_map
 
 # Values the paper quotes, for the side-by-side table (hcm-paper.md, Eq. 1 and 3, Fig. 1F).
 PAPER = {
@@ -191,7 +191,8 @@ def _count_bar(total: int, label: str, quiet: bool):
 
 
 def _sweep(args) -> int:
-    from hcm_swim import executors, sweep, sweep_spec
+    from hcm_swim.study import executors, sweep
+    from hcm_swim.scenario import sweep_spec
 
     spec = sweep_spec.load_spec(args.spec)
     points = sweep_spec.points(spec)  # every point validated before anything runs
@@ -226,7 +227,8 @@ def _sweep(args) -> int:
 
 
 def _optimize(args) -> int:
-    from hcm_swim import executors, optimize, sweep_spec
+    from hcm_swim.study import executors, optimize
+    from hcm_swim.scenario import sweep_spec
 
     spec = sweep_spec.load_spec(args.spec)
     if args.out:
@@ -264,7 +266,7 @@ def _progress(label: str, total_s: float, quiet: bool):
 
 
 def _video_settings(args):
-    from hcm_swim.render import VideoSettings
+    from hcm_swim.outputs.render import VideoSettings
     try:
         width, height = (int(v) for v in args.video_size.lower().split("x"))
         return VideoSettings(width=width, height=height, slow_motion=args.slow_motion)
@@ -302,7 +304,7 @@ def _force_budget(args, observers: list):
     """With --force-budget, a ForceBudget observer appended to ``observers`` (else None)."""
     if not args.force_budget:
         return None
-    from hcm_swim.force_budget import ForceBudget
+    from hcm_swim.outputs.force_budget import ForceBudget
 
     budget = ForceBudget()
     observers.append(budget)
@@ -314,10 +316,10 @@ def _trial(args) -> int:
     scenario = load_trial_scenario(args.scenario, args.overrides, duration_s=args.duration)
     observers = []
     if args.video:
-        from hcm_swim.render import VideoObserver
+        from hcm_swim.outputs.render import VideoObserver
         observers.append(VideoObserver(args.video, _video_settings(args)))
     if args.rerun:
-        from hcm_swim.rerun_log import RerunLogger
+        from hcm_swim.outputs.rerun_log import RerunLogger
         observers.append(RerunLogger(args.rerun))
     budget = _force_budget(args, observers)
     result = run_trial_scenario(scenario, use_cache=not args.no_cache, observers=observers,
@@ -328,7 +330,7 @@ def _trial(args) -> int:
     if args.out:
         write_trial(pathlib.Path(args.out), record, result)
     if args.plot:
-        from hcm_swim.plots import plot_force_budget, plot_trial
+        from hcm_swim.outputs.plots import plot_force_budget, plot_trial
         paper = scenario.paper.get("speed_cm_s")
         plot_trial(scenario.name, result, pathlib.Path(args.plot), paper / 100 if paper else None)
         if record.get("force_budget"):
@@ -360,7 +362,7 @@ def _reproduce(args) -> int:
     if args.out:
         write_json(pathlib.Path(args.out) / "reproduce.json", table)
     if args.plot:
-        from hcm_swim.plots import plot_force_budget, plot_speeds_vs_paper, plot_tail_comparison
+        from hcm_swim.outputs.plots import plot_force_budget, plot_speeds_vs_paper, plot_tail_comparison
         folder = pathlib.Path(args.plot)
         plot_tail_comparison(results["fig3_pneumatic_hcm"], results["fig3_pneumatic_reference"], folder)
         plot_speeds_vs_paper(records, folder)
@@ -381,7 +383,7 @@ MAP_GAMMA_S = np.array([1.5, 2.0, 3.0, 4.0, 6.0, 8.0])
 def _bench(args) -> int:
     import os
 
-    from hcm_swim import bench, convergence, stability
+    from hcm_swim.study import bench, convergence, stability
 
     names = [pathlib.Path(n).stem for n in args.scenarios] or list(bench.BENCH_SCENARIOS)
     for name in names:
@@ -425,13 +427,13 @@ def _bench(args) -> int:
 
 
 def _view(args) -> int:
-    from hcm_swim.viewer import view
+    from hcm_swim.outputs.viewer import view
     view(load_trial_scenario(args.scenario, args.overrides), args.slow_motion)
     return 0
 
 
 def _inspect(args) -> int:
-    from hcm_swim.rerun_log import inspect_rrd
+    from hcm_swim.outputs.rerun_log import inspect_rrd
     try:
         contents = inspect_rrd(args.rrd)
     except (OSError, ValueError, RuntimeError) as err:  # rerun raises RuntimeError on a file that is not a log
@@ -458,7 +460,7 @@ def _theory(scenario: MechanismScenario, args) -> int:
     if args.plot and grid is None:
         raise ScenarioError("--plot needs --map (the design maps are what it plots)")
     if args.plot:
-        from hcm_swim.plots import plot_design_maps
+        from hcm_swim.outputs.plots import plot_design_maps
         plot_design_maps(grid, pathlib.Path(args.plot))
     if args.json:
         out = {"scenario": scenario.name, **result}
@@ -484,7 +486,7 @@ def _theory(scenario: MechanismScenario, args) -> int:
 def _mechanism(scenario: MechanismScenario, args) -> int:
     recorder = None
     if args.video:
-        from hcm_swim.render import VideoRecorder
+        from hcm_swim.outputs.render import VideoRecorder
         settings = dataclasses.replace(_video_settings(args), distance_m=0.3)
 
         def film(model, data) -> None:

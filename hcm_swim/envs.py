@@ -46,11 +46,13 @@ from dm_control.rl import control
 from dm_control.suite import base
 from dm_env import specs
 
-from hcm_swim import effort, stepping, swim, water_plugin
-from hcm_swim.actuators import PneumaticChannels, ServoHorn
-from hcm_swim.fish_model import FishModel, PneumaticActuator
+from hcm_swim.trial import effort, swim
+from hcm_swim import stepping
+from hcm_swim.water import water_plugin
+from hcm_swim.fish.actuators import PneumaticChannels, ServoHorn
+from hcm_swim.fish.fish_model import FishModel, PneumaticActuator
 from hcm_swim.scenario import ScenarioError
-from hcm_swim.trial_scenario import TrialScenario, fish_names, load_trial_scenario
+from hcm_swim.scenario.trial_scenario import TrialScenario, fish_names, load_trial_scenario
 from hcm_swim.errors import InputError
 
 TASKS = ("swim",)
@@ -86,7 +88,7 @@ class FishPhysics(dm_mujoco.Physics):
 
     def _core_position(self) -> float:
         """The core ends' lateral position now [m] (the orifice pneumatics' bend; swim.py's reader)."""
-        from hcm_swim.swim import _tendon_position_reader
+        from hcm_swim.trial.swim import _tendon_position_reader
 
         if getattr(self, "_position_reader", None) is None:
             self._position_reader = _tendon_position_reader(self.model.ptr, "core_push")

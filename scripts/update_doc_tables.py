@@ -1,4 +1,4 @@
-"""Regenerates the generated tables of the documentation (hcm_swim/doc_tables.py) from the model:
+"""Regenerates the generated tables of the documentation (hcm_swim/outputs/doc_tables.py) from the model:
 
     .venv/bin/python scripts/update_doc_tables.py       # runs the three trials (~40 s)
 
@@ -8,10 +8,10 @@
 import pathlib
 import sys
 
-from hcm_swim import doc_tables
+from hcm_swim.outputs import doc_tables
 from hcm_swim.api import run_trial_scenario
-from hcm_swim.report import REPRODUCE_SCENARIOS, reproduce_table, trial_record
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.outputs.report import REPRODUCE_SCENARIOS, reproduce_table, trial_record
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 DOC = pathlib.Path(__file__).resolve().parent.parent / "docs" / "swimming.md"
 

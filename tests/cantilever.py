@@ -7,7 +7,7 @@ import mujoco
 import numpy as np
 
 from hcm_swim import MATERIALS, RectangularSection
-from hcm_swim.clip_model import build_strip
+from hcm_swim.ribbon.clip_model import build_strip
 
 PLASTIC = MATERIALS["plastic"]
 L, H, T = 0.1, 0.015, 0.381e-3  # length, width, thickness [m]

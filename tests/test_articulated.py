@@ -1,4 +1,4 @@
-"""The articulated rod (hcm_swim/articulated.py) against closed forms and an independent rod code.
+"""The articulated rod (hcm_swim/ribbon/articulated.py) against closed forms and an independent rod code.
 
 The strip is the paper's PETG sheet, 87.5 mm x 15 mm x 0.381 mm (one half of the clip), clamped
 at x = 0. Closed forms: Timoshenko & Gere (lateral-torsional buckling), Euler-Bernoulli
@@ -14,7 +14,7 @@ import scipy.integrate
 import scipy.linalg
 
 from hcm_swim import MATERIALS
-from hcm_swim.articulated import ChainSection, build_strip, linear_stability_limit_s
+from hcm_swim.ribbon.articulated import ChainSection, build_strip, linear_stability_limit_s
 
 PLASTIC = MATERIALS["plastic"]
 L, H, T = 0.0875, 0.015, 0.381e-3

@@ -13,7 +13,8 @@ import pathlib
 
 import pytest
 
-from hcm_swim import assembly, errors
+from hcm_swim.ribbon import assembly
+from hcm_swim import errors
 from hcm_swim.cli import main
 
 FILES = {
@@ -261,7 +262,7 @@ def test_project_errors_are_the_usual_python_types():
 
 def _small_clip():
     from hcm_swim import load_scenario
-    from hcm_swim.clip_model import build_clip
+    from hcm_swim.ribbon.clip_model import build_clip
 
     s = load_scenario("snap_plastic", ["sim.elements=16", "sim.timestep_s=auto"])
     return build_clip(s.geometry, s.material, s.resolution, s.options), s.assembly

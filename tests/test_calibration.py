@@ -1,12 +1,12 @@
-"""The pneumatic calibration (hcm_swim/calibration.py, benchmarks/calibrate_pneumatic.py): its
+"""The pneumatic calibration (hcm_swim/study/calibration.py, benchmarks/calibrate_pneumatic.py): its
 stored result is the one the fish use, and the calibrated reference fish reproduces its datum."""
 
 import tomllib
 
 import pytest
 
-from hcm_swim import calibration
-from hcm_swim.trial_scenario import MODEL_DIR
+from hcm_swim.study import calibration
+from hcm_swim.scenario.trial_scenario import MODEL_DIR
 
 
 def test_both_pneumatic_fish_use_the_fitted_conductance():

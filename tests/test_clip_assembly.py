@@ -8,8 +8,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from hcm_swim import MATERIALS, ClipOptions, Resolution, RibbonGeometry, assemble, build_clip, theory
-from hcm_swim.clip_model import build_strip
+from hcm_swim import MATERIALS, ClipOptions, Resolution, RibbonGeometry, assemble, build_clip
+from hcm_swim.ribbon.clip_model import build_strip
 from hcm_swim.stepping import ElasticEnergyMeter
 
 PNEUMATIC = RibbonGeometry(-3.0, 6.0, 0.175, 0.015, 0.381e-3)

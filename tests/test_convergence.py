@@ -12,8 +12,9 @@ import numpy as np
 import pytest
 
 import cantilever
-from hcm_swim import MATERIALS, bench, convergence, stability, stepping
-from hcm_swim.clip_model import build_strip
+from hcm_swim import MATERIALS, stepping
+from hcm_swim.study import bench, convergence, stability
+from hcm_swim.ribbon.clip_model import build_strip
 
 PLASTIC = MATERIALS["plastic"]
 L, H, T = cantilever.L, cantilever.H, cantilever.T
@@ -113,7 +114,8 @@ def test_a_trial_whose_clip_stops_snapping_says_so():
     # At 20 kPa (the scenario's 150 kPa snaps it) the actuators bend the pneumatic clip but do not
     # snap it: the tail stays on one side (29-44 deg, measured). The run is stable, so the
     # trial's record carries a warning instead.
-    from hcm_swim import report, run_trial_scenario, load_trial_scenario
+    from hcm_swim.outputs import report
+    from hcm_swim import run_trial_scenario, load_trial_scenario
     overrides = ["drive.pressure_kpa=20", "trial.duration_s=2.4", "trial.transient_s=0.7"]
     scenario = load_trial_scenario("fig3_pneumatic_hcm", overrides)
     result = run_trial_scenario(scenario)

@@ -1,10 +1,10 @@
-"""The generated tables of the documentation (hcm_swim/doc_tables.py) match the model as it is."""
+"""The generated tables of the documentation (hcm_swim/outputs/doc_tables.py) match the model as it is."""
 
 import pathlib
 
 import pytest
 
-from hcm_swim import doc_tables
+from hcm_swim.outputs import doc_tables
 
 DOC = pathlib.Path(__file__).resolve().parent.parent / "docs" / "swimming.md"
 
@@ -22,8 +22,8 @@ def test_the_swimming_results_table_is_the_models():
     """Runs the three trials of `hcm-swim reproduce` (~30 s) and renders their table: it must be the
     one committed in docs/swimming.md, to the digits shown."""
     from hcm_swim.api import run_trial_scenario
-    from hcm_swim.report import REPRODUCE_SCENARIOS, reproduce_table, trial_record
-    from hcm_swim.trial_scenario import load_trial_scenario
+    from hcm_swim.outputs.report import REPRODUCE_SCENARIOS, reproduce_table, trial_record
+    from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
     records = []
     for name in REPRODUCE_SCENARIOS:
@@ -43,9 +43,11 @@ def test_the_swimming_results_table_is_the_models():
 def test_the_sensitivity_table_renders_its_rows():
     rows = [{"trial": "a", "label": "baseline", "speed_cm_s": 10.0, "steady": True, "speed_change": 0.0},
             {"trial": "a", "label": "x", "speed_cm_s": 12.0, "steady": False, "speed_change": 0.2},
+            {"trial": "a", "label": "y", "speed_cm_s": 9.96, "steady": True, "speed_change": -0.004},
             {"trial": "b", "label": "baseline", "speed_cm_s": 5.125, "steady": False, "speed_change": 0.0},
             {"trial": "b", "label": "x", "error": "diverged at t = 1 s", "speed_change": None}]
     body = doc_tables.sensitivity_markdown(rows)
     assert body.splitlines()[2] == "| baseline | 10 | 5.125 (not steady) |"
     assert body.splitlines()[3] == "| x | 12 (+20 %), not steady | diverged |"
+    assert body.splitlines()[4] == "| y | 9.96 (+0 %) | - |"  # not "-0 %"
     assert doc_tables.sensitivity_baselines(body) == {"a": "10", "b": "5.125"}

@@ -16,7 +16,8 @@ import pytest
 from dm_control.rl import control
 
 import hcm_swim
-from hcm_swim import effort, envs
+from hcm_swim.trial import effort
+from hcm_swim import envs
 from hcm_swim.scenario import ScenarioError
 
 FISH = {"fig3_pneumatic_hcm": ["sim.elements=24"], "fig3_pneumatic_reference": [], "fig4_servo": ["sim.elements=24"]}

@@ -6,8 +6,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from hcm_swim import MATERIALS, RectangularSection, fluid
-from hcm_swim.clip_model import build_strip
+from hcm_swim import MATERIALS, RectangularSection
+from hcm_swim.water import fluid
+from hcm_swim.ribbon.clip_model import build_strip
 
 WATER = fluid.Water(density_kg_m3=1000.0, kinematic_viscosity_m2_s=1.0e-6)
 PLATE_XML = """
@@ -215,8 +216,8 @@ def test_trailing_edge_work_is_the_energy_left_in_the_wake():
 def test_normal_rates_are_the_time_derivative_of_the_normals():
     # dn/dt is computed from velocities (ribbon: the tangent's and the head's rates; rigid panels:
     # omega x n); it must match a central finite difference of the normals along the motion.
-    from hcm_swim.swim import prepare
-    from hcm_swim.trial_scenario import load_trial_scenario
+    from hcm_swim.trial.swim import prepare
+    from hcm_swim.scenario.trial_scenario import load_trial_scenario
     s = load_trial_scenario("fig3_pneumatic_hcm")
     fish, data = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
     model = fish.model
@@ -250,8 +251,8 @@ def _plastic(model, data):
 def test_added_mass_update_equals_the_dense_sum_on_a_fish():
     # The chain-sparse update of MuJoCo's CSR mass matrix must equal sum_k m_a J_n^T J_n computed
     # densely from mj_jac, including the couplings between a vertex's slides and the head's DOFs.
-    from hcm_swim.swim import prepare
-    from hcm_swim.trial_scenario import load_trial_scenario
+    from hcm_swim.trial.swim import prepare
+    from hcm_swim.scenario.trial_scenario import load_trial_scenario
     s = load_trial_scenario("fig4_servo")
     fish, data = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
     model = fish.model
@@ -305,7 +306,8 @@ def test_rigid_panel_added_mass_conserves_energy():
 
 def test_rigid_velocity_products_equal_mj_jacdot_per_panel():
     """The per-body vectorised Kirchhoff terms equal one mj_jacDot / mj_jacBody per panel."""
-    from hcm_swim import swim, trial_scenario
+    from hcm_swim.trial import swim
+    from hcm_swim.scenario import trial_scenario
     sc = trial_scenario.load_trial_scenario("fig4_servo")
     fish, data = swim.prepare(sc.design, sc.resolution, sc.assembly)
     m = fish.model

@@ -8,7 +8,7 @@ import types
 import numpy as np
 import pytest
 
-from hcm_swim.force_budget import ForceBudget, format_budget
+from hcm_swim.outputs.force_budget import ForceBudget, format_budget
 
 
 def test_budget_of_a_synthetic_trace():

@@ -10,7 +10,7 @@ regenerates it. The three fish take ~1 min; the four clips (marked slow) ~8 min 
 
 import pytest
 
-from hcm_swim import bench, convergence
+from hcm_swim.study import bench, convergence
 
 # (scenario, output) -> why the defaults miss the band (measured by `hcm-swim bench`, BENCHMARKS.md).
 # On the articulated ribbon the steel clip, the pneumatic body and the reference and servo fish are

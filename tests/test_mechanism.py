@@ -80,7 +80,9 @@ def test_the_medium_in_c_is_the_medium_in_numpy():
     import mujoco
     import numpy as np
 
-    from hcm_swim import assemble, build_clip, load_scenario, mechanism, medium
+    from hcm_swim import assemble, build_clip, load_scenario
+    from hcm_swim.trial import mechanism
+    from hcm_swim.water import medium
 
     scenario = load_scenario("snap_plastic", list(FAST + (f"sim.timestep_s={STEP}",)))
     trajectories = []

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from hcm_swim.metrics import TANH_10_90, measure_snap, measure_swing
+from hcm_swim.trial.metrics import TANH_10_90, measure_snap, measure_swing
 
 
 def _tanh_snap(tau_s=0.008, ringing_deg=0.0, drift_deg=0.0, phase=0.0, overshoot_deg=0.0):

@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 
 from hcm_swim.cli import main
-from hcm_swim.render import VideoObserver, VideoSettings
-from hcm_swim.rerun_log import RerunLogger, inspect_rrd
-from hcm_swim.swim import run_trial
-from hcm_swim.swim import RECORD_PERIOD_S
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.outputs.render import VideoObserver, VideoSettings
+from hcm_swim.outputs.rerun_log import RerunLogger, inspect_rrd
+from hcm_swim.trial.swim import run_trial
+from hcm_swim.trial.swim import RECORD_PERIOD_S
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 DURATION = 0.7  # s: two servo periods
 
@@ -77,8 +77,8 @@ def test_video_and_logging_do_not_change_the_results(filmed):
 
 
 def test_plots_are_written(tmp_path, filmed):
-    from hcm_swim.plots import plot_design_maps, plot_speeds_vs_paper, plot_tail_comparison, plot_trial
-    from hcm_swim.theory import design_map
+    from hcm_swim.outputs.plots import plot_design_maps, plot_speeds_vs_paper, plot_tail_comparison, plot_trial
+    from hcm_swim.ribbon.theory import design_map
 
     _, result = filmed
     written = plot_trial("fig4_servo", result, tmp_path, paper_speed_m_s=0.436)

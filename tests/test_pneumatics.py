@@ -6,11 +6,11 @@ import math
 
 import pytest
 
-from hcm_swim import pneumatics
-from hcm_swim.fish_model import PneumaticActuator
-from hcm_swim.pneumatics import P_ATM_PA, OrificePneumaticDrive, ValveLine, advance_chamber
+from hcm_swim.fish import pneumatics
+from hcm_swim.fish.fish_model import PneumaticActuator
+from hcm_swim.fish.pneumatics import P_ATM_PA, OrificePneumaticDrive, ValveLine, advance_chamber
 from hcm_swim.scenario import ScenarioError
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 LINE = ValveLine(sonic_conductance_m3_s_pa=1e-10, critical_pressure_ratio=0.3, chamber_volume_m3=8e-6,
                  polytropic_index=1.2)

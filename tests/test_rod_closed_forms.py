@@ -7,7 +7,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from hcm_swim.clip_model import build_strip
+from hcm_swim.ribbon.clip_model import build_strip
 
 from cantilever import EI, H, L, OMEGA_1, PLASTIC, SECTION, T, released_cantilever
 
@@ -78,7 +78,7 @@ def test_material_damping_gives_the_loss_factor():
     # Free decay of the first mode: logarithmic decrement delta = 2 pi zeta, and the loss factor
     # eta = 2 zeta must be the one asked for (0.05 here, a larger value for a clean decay).
     # 15 %: the decay is read off four periods of a lumped 20-element rod.
-    from hcm_swim.clip_model import flex_damping_for_loss_factor
+    from hcm_swim.ribbon.clip_model import flex_damping_for_loss_factor
 
     eta = 0.05
     _, ys = _free_vibration(20, 4.5, flex_damping_for_loss_factor(eta, OMEGA_1, H, T))

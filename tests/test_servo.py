@@ -8,7 +8,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from hcm_swim.fish_model import ServoActuator, _add_actuators
+from hcm_swim.fish.fish_model import ServoActuator, _add_actuators
 
 SERVO = ServoActuator(0.02, 0.216, math.radians(750.0), math.radians(5.0), "motor")
 

@@ -1,7 +1,7 @@
-"""The 2D-shell clip (hcm_swim/shell_clip.py): assembly, symmetry, calibration, bad input, divergence.
+"""The 2D-shell clip (hcm_swim/ribbon/shell_clip.py): assembly, symmetry, calibration, bad input, divergence.
 
 Coarse meshes keep this under ~30 s on 2 cores. Measured values and their convergence are in the
-module docstring of hcm_swim/shell_clip.py.
+module docstring of hcm_swim/ribbon/shell_clip.py.
 """
 
 import math
@@ -10,11 +10,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from hcm_swim import shell_clip
-from hcm_swim.geometry import RibbonGeometry
-from hcm_swim.materials import PLASTIC
+from hcm_swim.ribbon import shell_clip
+from hcm_swim.ribbon.geometry import RibbonGeometry
+from hcm_swim.ribbon.materials import PLASTIC
 from hcm_swim.scenario import load_scenario
-from hcm_swim.theory import theory
+from hcm_swim.ribbon.theory import theory
 
 
 @pytest.fixture(scope="module")

@@ -14,7 +14,9 @@ import math
 
 import pytest
 
-from hcm_swim import cli, executors, optimize, sweep, sweep_spec
+from hcm_swim import cli
+from hcm_swim.study import executors, optimize, sweep
+from hcm_swim.scenario import sweep_spec
 from hcm_swim.scenario import ScenarioError
 
 BASE = """scenario = "fig3_pneumatic_reference"

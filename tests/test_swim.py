@@ -7,11 +7,13 @@ import mujoco
 import numpy as np
 import pytest
 
-from hcm_swim import analysis, fluid, stepping
+from hcm_swim.trial import analysis
+from hcm_swim.water import fluid
+from hcm_swim import stepping
 from hcm_swim.cli import main
 from hcm_swim.scenario import ScenarioError
-from hcm_swim.swim import Drive, TrialSettings, prepare, run_trial
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.trial.swim import Drive, TrialSettings, prepare, run_trial
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 TRIALS = ("fig3_pneumatic_hcm", "fig3_pneumatic_reference", "fig4_servo")
 
@@ -198,8 +200,8 @@ def test_shipped_fish_swims_in_plain_mujoco(name):
     # README's snippet, swims the fish forward (towards -x) without a MuJoCo warning: in 1.5 s the
     # servo fish covers ~0.6 m, the pneumatic fish ~0.2 m (measured; the period-averaged start-up
     # is slower than the trial's steady speed).
-    from hcm_swim.export import sinusoidal_drive
-    from hcm_swim.trial_scenario import MODEL_DIR
+    from hcm_swim.fish.export import sinusoidal_drive
+    from hcm_swim.scenario.trial_scenario import MODEL_DIR
     model = mujoco.MjModel.from_xml_path(str(MODEL_DIR / name / "scene.xml"))
     assert model.body("head").id > 0 and model.body("fin").id > 0 and model.nkey == 1 and model.nplugin == 1
     data = mujoco.MjData(model)
@@ -211,6 +213,24 @@ def test_shipped_fish_swims_in_plain_mujoco(name):
         mujoco.mj_step(model, data)
     assert [w.number for w in data.warning] == [0] * len(data.warning)
     assert data.body("head").xpos[0] - x0 < -0.05  # m: forward is -x
+
+
+@pytest.mark.parametrize("name", TRIALS)
+def test_robot_file_is_the_robot_and_the_scene_adds_the_tank(name):
+    # models/<fish>/fish.xml holds the robot only (no floor, water surface or light); scene.xml puts
+    # the tank's pictures and its light around it, and neither touches the dynamics: the two models
+    # have the same bodies, masses and degrees of freedom.
+    from hcm_swim.fish import tank
+    from hcm_swim.scenario.trial_scenario import MODEL_DIR
+
+    robot = mujoco.MjModel.from_xml_path(str(MODEL_DIR / name / "fish.xml"))
+    scene = mujoco.MjModel.from_xml_path(str(MODEL_DIR / name / "scene.xml"))
+    tank_geoms = {geom for geom, *_ in tank.TANK_GEOMS}
+    assert robot.nlight == 0
+    assert not tank_geoms & {robot.geom(i).name for i in range(robot.ngeom)}
+    assert scene.nlight == 1 and tank_geoms <= {scene.geom(i).name for i in range(scene.ngeom)}
+    assert (robot.nbody, robot.nv, robot.nu) == (scene.nbody, scene.nv, scene.nu)
+    np.testing.assert_array_equal(robot.body_mass, scene.body_mass)
 
 
 def test_speed_needs_two_whole_periods():
@@ -292,7 +312,7 @@ def _free_head_forces(name, roll_deg, mass_centre_below_mm):
     forces of gravity and the water (buoyancy only, at rest) on each head joint, and the roll
     moment that weight and buoyancy give in closed form for the rolled positions of the unrolled
     build's centres of mass and of the displaced volumes, -g sum (m_i - rho V_i) y_i'."""
-    from hcm_swim.fish_model import build_fish
+    from hcm_swim.fish.fish_model import build_fish
 
     s = _short(name, "head.motion=free", f"head.mass_centre_below_mm={mass_centre_below_mm}")
     fish = build_fish(s.design, s.resolution, water=s.water, coefficients=s.coefficients)

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from hcm_swim import analysis
+from hcm_swim.trial import analysis
 from hcm_swim.scenario import ScenarioError
-from hcm_swim.trial_scenario import load_trial_scenario
+from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 
 def _swimmer(f=2.0, u=0.2, heading_deg=30.0, amplitude_m=0.04, recoil_m=0.01, t_end=6.0, dt=1e-3):
@@ -117,7 +117,7 @@ def test_stop_when_steady_must_be_a_boolean():
 
 
 def test_reproduce_says_which_trial_did_not_settle():
-    from hcm_swim.report import format_reproduce
+    from hcm_swim.outputs.report import format_reproduce
 
     def record(name, steady):
         return {"name": name, "speed_bl_s": 1.0, "paper_speed_bl_s": 1.4, "speed_cm_s": 18.6, "paper_speed_cm_s": 26.5,

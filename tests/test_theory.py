@@ -9,7 +9,7 @@ import pytest
 from scipy import integrate, special
 
 from hcm_swim import MATERIALS, RibbonGeometry, design_map, theory
-from hcm_swim.theory import AUTHORS_BESSEL_ZERO, AUTHORS_PETG, authors_theory, bessel_j_quarter_first_zero
+from hcm_swim.ribbon.theory import AUTHORS_BESSEL_ZERO, AUTHORS_PETG, authors_theory, bessel_j_quarter_first_zero
 
 PLASTIC, STEEL = MATERIALS["plastic"], MATERIALS["steel"]
 PNEUMATIC = RibbonGeometry(-3.0, 6.0, 0.175, 0.015, 0.381e-3)

@@ -45,8 +45,6 @@
   </extension>
 
   <worldbody>
-    <geom name="tank_floor" size="3 3 0.01" pos="0 0 -0.12" type="plane" contype="0" conaffinity="0" rgba="0.75 0.8 0.85 1"/>
-    <geom name="water_surface" size="3 3 0.0005" pos="0 0 0.07" type="box" contype="0" conaffinity="0" rgba="0.4 0.65 0.9 0.12"/>
     <body name="head">
       <inertial pos="-0.0475 0 0" mass="0.121124" diaginertia="9.94735e-05 0.000141867 6.69213e-05"/>
       <joint name="head_x" type="slide" axis="1 0 0"/>

@@ -1,0 +1,178 @@
+"""Trial records (the JSON users read), the paper comparison table, and writing them safely.
+
+Outputs are written completely or not at all: each file goes to a temporary name in its folder
+and is renamed into place.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import pathlib
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from hcm_swim import files
+from hcm_swim.trial.swim import TrialResult
+from hcm_swim.scenario.trial_scenario import TrialScenario
+
+REPRODUCE_SCENARIOS = ("fig3_pneumatic_hcm", "fig3_pneumatic_reference", "fig4_servo")
+# The paper's speed ratio of the HCM fish to its reference (Fig. 3B: 26.54 / 13.10 cm/s).
+PAPER_HCM_REFERENCE_RATIO = 26.54 / 13.10
+
+
+def trial_record(scenario: TrialScenario, result: TrialResult) -> dict[str, Any]:
+    """The JSON-able result of a trial: figures, the paper's values, provenance."""
+    s = result.summary.to_dict()
+    paper = scenario.paper
+    paper_bl = paper.get("speed_bl_s")
+    record = {
+        "name": scenario.name,
+        "fish": scenario.design.name,
+        "speed_bl_s": s["speed_bl_s"],
+        "speed_cm_s": s["speed_cm_s"],
+        "body_length_m": s["body_length_m"],
+        "frequency_hz": s["frequency_hz"],
+        "tail_peak_angular_speed_deg_s": s["tail_peak_angular_speed_deg_s"],
+        "tail_peak_angular_speed_head_frame_deg_s": s["tail_peak_angular_speed_head_frame_deg_s"],
+        "tail_peak_angular_speed_world_deg_s": s["tail_peak_angular_speed_world_deg_s"],
+        "tail_swing_speed_deg_s": s["tail_swing_speed_deg_s"],
+        "strouhal": s["strouhal"],
+        "strouhal_head_frame": s["strouhal_head_frame"],
+        "steady": s["steady"],
+        "time_to_steady_s": s["time_to_steady_s"],
+        "sim_time_s": float(result.time_s[-1]),
+        "wall_time_s": result.wall_time_s,
+        "paper_speed_bl_s": paper_bl,
+        "paper_speed_cm_s": paper.get("speed_cm_s"),
+        "paper_tail_peak_angular_speed_deg_s": paper.get("tail_peak_angular_speed_deg_s"),
+        "rel_error": (s["speed_bl_s"] - paper_bl) / paper_bl if paper_bl and math.isfinite(s["speed_bl_s"]) else None,
+        "summary": s,
+        "mujoco_warnings": result.mujoco_warnings,
+        "mujoco_version": mujoco.__version__,
+        "scenario": scenario.raw,
+        "warnings": trial_warnings(result),
+    }
+    return json_safe(record)
+
+
+def trial_warnings(result: TrialResult) -> list[str]:
+    """What makes a trial's figures suspect although it ran: a trial that did not settle (its
+    period speeds never agreed to 1 % over three periods), a tail that does not swing through
+    zero twice per period (one snap per half stroke) in the steady window. At coarse settings the
+    integrator slows the snap until the clip stops snapping and the speed halves (BENCHMARKS.md)."""
+    out = []
+    if not result.summary.steady:
+        out.append(f"the trial did not settle in {float(result.time_s[-1]):.2f} s (no three consecutive "
+                   "period speeds within 1 %): its speed is that of a transient or of a gait that cycles over several "
+                   "periods (hint: raise trial.duration_s; if the tail does not cross zero twice per period, "
+                   "the drive does not snap the clip every stroke)")
+    crossings = result.summary.crossings_per_period
+    if math.isfinite(crossings) and crossings < 1.5:
+        out.append(f"the tail crossed zero {crossings:.1f} times per period in the steady window, not 2: the "
+                   "clip does not snap every half stroke (too weak a drive; on the flex ribbon also too coarse a "
+                   "sim.timestep_s / sim.elements: see BENCHMARKS.md)")
+    return out
+
+
+def reproduce_table(records: list[dict[str, Any]]) -> dict[str, Any]:
+    """The three trials and the HCM / reference speed ratio."""
+    by_name = {r["name"]: r for r in records}
+    hcm, ref = by_name.get("fig3_pneumatic_hcm"), by_name.get("fig3_pneumatic_reference")
+    ratio = (hcm["speed_cm_s"] / ref["speed_cm_s"]
+             if hcm and ref and hcm["speed_cm_s"] is not None and ref["speed_cm_s"] else None)
+    return {"trials": records, "hcm_reference_speed_ratio": ratio,
+            "paper_hcm_reference_speed_ratio": PAPER_HCM_REFERENCE_RATIO,
+            "wall_time_s": sum(r["wall_time_s"] for r in records), "mujoco_version": mujoco.__version__}
+
+
+def format_trial(record: dict[str, Any]) -> str:
+    s = record["summary"]
+    lines = [f"trial {record['name']} ({record['fish']}): {record['sim_time_s']:.2f} s simulated in "
+             f"{record['wall_time_s']:.1f} s wall",
+             f"  {'':34s} {'simulation':>12s} {'paper':>12s}",
+             f"  {'speed [BL/s]':34s} {_f(record['speed_bl_s']):>12s} {_f(record['paper_speed_bl_s']):>12s}",
+             f"  {'speed [cm/s]':34s} {_f(record['speed_cm_s']):>12s} {_f(record['paper_speed_cm_s']):>12s}",
+             f"  {'tail peak angular speed [deg/s]':34s} {_f(record['tail_peak_angular_speed_deg_s']):>12s} "
+             f"{_f(record['paper_tail_peak_angular_speed_deg_s']):>12s}",
+             f"  {'  the same in the world frame':34s} {_f(s['tail_peak_angular_speed_world_deg_s']):>12s}",
+             f"  {'tail swing speed (10-90 %) [deg/s]':34s} {_f(s['tail_swing_speed_deg_s']):>12s}",
+             f"  {'tail angle range [deg]':34s} {s['tail_angle_min_deg']:+6.1f} .. {s['tail_angle_max_deg']:+.1f}",
+             f"  {'tail zero crossings per period':34s} {_f(s['crossings_per_period']):>12s}",
+             f"  {'tail-beat amplitude (world) [cm]':34s} {_f(_scale(s['tail_beat_amplitude_m'], 100)):>12s}",
+             f"  {'  in the head frame [cm]':34s} {_f(_scale(s['tail_beat_amplitude_head_frame_m'], 100)):>12s}",
+             f"  {'Strouhal number (world)':34s} {_f(record['strouhal']):>12s}",
+             f"  {'  in the head frame':34s} {_f(record['strouhal_head_frame']):>12s}",
+             f"  {'steady, from [s]':34s} {str(record['steady']):>12s} {_f(record['time_to_steady_s']):>12s}",
+             f"  {'head yaw peak-to-peak [deg]':34s} {_f(s['yaw_peak_to_peak_deg']):>12s}",
+             f"  {'straightness, turn rate [deg/s]':34s} {_f(s['straightness']):>12s} {_f(s['turn_rate_deg_s']):>12s}"]
+    if "force_budget" in record:
+        from hcm_swim.outputs.force_budget import format_budget
+        lines.append(format_budget(record["force_budget"]))
+    lines += [f"  warning: {w}" for w in record.get("warnings", [])]
+    return "\n".join(lines)
+
+
+def format_reproduce(table: dict[str, Any]) -> str:
+    head = (f"{'trial':28s} {'BL/s sim':>9s} {'paper':>7s} {'cm/s sim':>9s} {'paper':>7s} {'rel.err':>8s} "
+            f"{'tail peak/swing deg/s':>22s} {'paper':>7s} {'St':>6s} {'steady s':>9s} {'wall s':>7s}")
+    lines = [head, "-" * len(head)]
+    for r in table["trials"]:
+        lines.append(f"{r['name']:28s} {_f(r['speed_bl_s']):>9s} {_f(r['paper_speed_bl_s']):>7s} "
+                     f"{_f(r['speed_cm_s']):>9s} {_f(r['paper_speed_cm_s']):>7s} "
+                     f"{_pct(r['rel_error']):>8s} "
+                     f"{_f(r['tail_peak_angular_speed_deg_s']) + ' / ' + _f(r['tail_swing_speed_deg_s']):>22s} "
+                     f"{_f(r['paper_tail_peak_angular_speed_deg_s']):>7s} {_f(r['strouhal']):>6s} "
+                     f"{_f(r['time_to_steady_s']) if r.get('steady') else 'no':>9s} {r['wall_time_s']:7.1f}")
+    for r in table["trials"]:
+        if not r.get("steady"):
+            lines.append(f"{r['name']} did not settle in {r['sim_time_s']:.2f} s: its figures are not a steady "
+                         "state's (hint: raise trial.duration_s, or see its tail crossings in `hcm-swim trial`)")
+    lines.append(f"HCM / reference speed ratio: {_f(table['hcm_reference_speed_ratio'])} "
+                 f"(paper {table['paper_hcm_reference_speed_ratio']:.2f}); total wall {table['wall_time_s']:.0f} s")
+    return "\n".join(lines)
+
+
+def write_trial(folder: pathlib.Path, record: dict[str, Any], result: TrialResult) -> None:
+    """``result.json`` and ``timeseries.npz`` (time, head pose, tail angle, trailing edge, drive)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    buffer = io.BytesIO()
+    np.savez(buffer, time_s=result.time_s, head_xy_m=result.head_xy_m, head_yaw_rad=result.head_yaw_rad,
+             tail_angle_deg=result.tail_angle_deg, trailing_edge_m=result.trailing_edge_m,
+             drive_signal=result.drive_signal,
+             **({} if result.trailing_edge_xy_m is None else {"trailing_edge_xy_m": result.trailing_edge_xy_m}))
+    files.write_bytes(folder / "timeseries.npz", buffer.getvalue())
+    write_json(folder / "result.json", record)
+
+
+def write_json(path: pathlib.Path, obj: Any) -> None:
+    files.write_bytes(path, (json.dumps(json_safe(obj), indent=2) + "\n").encode())
+
+
+def json_safe(obj: Any) -> Any:
+    """JSON has no inf or nan: they become None (e.g. the error of a snap time where only one of
+    two runs snapped)."""
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    if isinstance(obj, dict):
+        return {k: json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [json_safe(v) for v in obj]
+    return obj
+
+
+def _f(value) -> str:
+    if value is None:
+        return "-"
+    return f"{value:.3g}"
+
+
+def _scale(value, factor):
+    return None if value is None else value * factor
+
+
+def _pct(value) -> str:
+    return "-" if value is None else f"{100 * value:+.0f}%"

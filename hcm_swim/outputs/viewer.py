@@ -1,0 +1,43 @@
+"""``hcm-swim view SCENARIO``: a fish swimming in MuJoCo's interactive viewer, where there is a display.
+
+The fish carries its water (the hcm.water plugin, water_plugin.py) and is driven by the trial's
+open-loop drive, stepped at real time (or slower, ``slow_motion``) in a passive viewer.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+
+import mujoco
+
+from hcm_swim import stepping
+from hcm_swim.trial import swim
+from hcm_swim.water import water_plugin
+from hcm_swim.scenario import ScenarioError
+from hcm_swim.scenario.trial_scenario import TrialScenario
+
+
+def view(scenario: TrialScenario, slow_motion: float = 1.0) -> None:
+    """Opens the viewer on the fish of a trial scenario and swims it until the window closes."""
+    if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
+        raise ScenarioError("the viewer needs a display (DISPLAY is not set); for a headless picture use "
+                            "hcm-swim trial SCENARIO --video run.mp4")
+    if not slow_motion >= 1.0:
+        raise ScenarioError(f"--slow-motion must be >= 1, got {slow_motion}")
+    import mujoco.viewer
+
+    fish, data = swim.prepare(scenario.design, scenario.resolution, scenario.assembly, water=scenario.water,
+                              coefficients=scenario.coefficients)
+    drive = swim.open_loop_drive(fish, data, scenario.drive)
+    fish.clip.model, data = water_plugin.fish_with_water(fish, data, scenario.terms)
+    model = fish.model
+    with mujoco.viewer.launch_passive(model, data) as handle:
+        start = time.perf_counter()
+        while handle.is_running():
+            target = (time.perf_counter() - start) / slow_motion
+            while data.time < target:
+                data.ctrl[0] = drive.advance(data.time, model.opt.timestep)
+                stepping.step(model, data, "view")
+            handle.sync()
+            time.sleep(0.01)
