@@ -239,6 +239,19 @@ def test_bad_input_is_one_line_naming_the_field(argv, expect, folder, capsys, mo
     assert expect in lines[0], (expect, lines[0])
 
 
+def test_the_documented_table_is_current():
+    # docs/bad-input.md lists every case with the message it gets (the closing note of issue 14 asks
+    # for that list); a case or message that changes must be regenerated into it.
+    import importlib.util
+
+    root = pathlib.Path(__file__).resolve().parent.parent
+    spec = importlib.util.spec_from_file_location("bad_input_table", root / "scripts" / "bad_input_table.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    assert (root / "docs" / "bad-input.md").read_text() == script.render(), (
+        "docs/bad-input.md is stale: run `python scripts/bad_input_table.py > docs/bad-input.md`")
+
+
 def test_a_programming_error_keeps_its_traceback(monkeypatch):
     """Only the project's own errors become one line: a bug elsewhere propagates."""
     import hcm_swim.cli as cli
