@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hcm_swim import analysis  # noqa: E402
+from hcm_swim.trial import analysis  # noqa: E402
 from hcm_swim import files  # noqa: E402
 
 
