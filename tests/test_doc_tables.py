@@ -1,6 +1,7 @@
 """The generated tables of the documentation (hcm_swim/outputs/doc_tables.py) match the model as it is."""
 
 import pathlib
+import re
 
 import pytest
 
@@ -31,13 +32,19 @@ def test_the_swimming_results_table_is_the_models():
         records.append(trial_record(scenario, run_trial_scenario(scenario)))
     expected = doc_tables.reproduce_markdown(reproduce_table(records))
     text = DOC.read_text()
-    assert doc_tables.generated_block(text) == expected, (
+    # The block names the MuJoCo release that wrote it; the numbers must hold on the installed one
+    # (a new release that moves a digit fails here, one that moves none does not).
+    assert _without_release(doc_tables.generated_block(text)) == _without_release(expected), (
         "docs/swimming.md's results table is stale: run `python scripts/update_doc_tables.py`")
     # The sensitivity table's baseline row is these same trials: a model that moves one of them
     # has moved the table.
     baselines = doc_tables.sensitivity_baselines(doc_tables.generated_block(text, doc_tables.SENSITIVITY))
     assert baselines == {r["name"]: f"{r['speed_cm_s']:.4g}" for r in records}, (
         "docs/swimming.md's sensitivity table is stale: run `python examples/sensitivity_study.py --update-docs`")
+
+
+def _without_release(block: str) -> str:
+    return re.sub(r"MuJoCo [0-9][0-9.]*", "MuJoCo <release>", block)
 
 
 def test_the_sensitivity_table_renders_its_rows():
