@@ -1,11 +1,13 @@
-"""Fits the pneumatic valve line's sonic conductance C to the reference fish's tail (paper Fig. 3C:
-~340 deg/s peak at 1.3 Hz, 150 kPa) and writes models/fig3_pneumatic_reference/calibration.json.
+"""Fits the pneumatic pair's valve-line conductance C and viscous loss c to the reference fish's tail
+(paper Fig. 3C at 1.3 Hz, 150 kPa: ~340 deg/s peak, an amplitude similar to the HCM fish's 39 deg)
+and writes models/fig3_pneumatic_reference/calibration.json.
 
-    python benchmarks/calibrate_pneumatic.py [--initial 0.02] [--set section.key=value ...] [--out FILE]
+    python benchmarks/calibrate_pneumatic.py [--initial 0.025 20] [--set section.key=value ...] [--out FILE]
 
-One reference-fish trial per evaluation (~4-6 s each on this 2-core machine; ~10 evaluations).
-Only this actuator constant is fitted, and only to tail kinematics (hcm_swim/study/calibration.py); copy
-the fitted value into both pneumatic fish files' actuator.sonic_conductance_l_s_bar.
+One reference-fish trial per evaluation (~5-10 s each on this 2-core machine; ~15-25 evaluations).
+Only these actuator constants are fitted, and only to tail kinematics (hcm_swim/study/calibration.py);
+copy the fitted values into both pneumatic fish files' actuator.sonic_conductance_l_s_bar and
+actuator.damping_n_s_m.
 """
 
 from __future__ import annotations
@@ -20,15 +22,16 @@ from hcm_swim.outputs.report import write_json
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--initial", type=float, default=0.02, help="starting C [dm^3/(s bar)]")
+    p.add_argument("--initial", type=float, nargs=2, default=[0.025, 20.0], metavar=("C", "c"),
+                   help="starting C [dm^3/(s bar)] and c [N s/m]")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE")
     p.add_argument("--out", default=str(calibration.CALIBRATION_FILE))
     args = p.parse_args(argv)
-    record = calibration.calibrate(args.initial, overrides=tuple(args.overrides),
+    record = calibration.calibrate(tuple(args.initial), overrides=tuple(args.overrides),
                                    log=lambda line: print(line, file=sys.stderr))
     record["command"] = "python benchmarks/calibrate_pneumatic.py " + " ".join(argv if argv is not None else sys.argv[1:])
     write_json(__import__("pathlib").Path(args.out), record)
-    print(json.dumps({k: record[k] for k in ("fitted", "model_value", "relative_residual", "optimizer")}, indent=2))
+    print(json.dumps({k: record[k] for k in ("fitted", "model_values", "relative_residuals", "optimizer")}, indent=2))
     return 0
 
 

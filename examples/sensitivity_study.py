@@ -56,6 +56,9 @@ PNEUMATIC = [
     ("valve conductance C x2", ["actuator.sonic_conductance_l_s_bar={c_x2}"]),
     ("valve conductance C x0.5", ["actuator.sonic_conductance_l_s_bar={c_half}"]),
     ("chamber volume x2", ["actuator.chamber_volume_cm3={v_x2}"]),
+    ("actuator loss c x0.5", ["actuator.damping_n_s_m={loss_half}"]),
+    ("actuator loss c off", ["actuator.damping_n_s_m=0"]),
+    ("actuator moving mass x2", ["actuator.moving_mass_g={m_x2}"]),
     ("pressure 150 -> 300 kPa", ["drive.pressure_kpa=300"]),
 ]
 SERVO = [
@@ -79,7 +82,8 @@ def rows_for(name: str) -> list[tuple[str, list[str]]]:
         fill |= {"ei_half": act["bending_stiffness_n_m2"] / 2, "ei_x2": act["bending_stiffness_n_m2"] * 2,
                  "c_x2": act.get("sonic_conductance_l_s_bar", 0) * 2,
                  "c_half": act.get("sonic_conductance_l_s_bar", 0) / 2,
-                 "v_x2": act.get("chamber_volume_cm3", 0) * 2}
+                 "v_x2": act.get("chamber_volume_cm3", 0) * 2, "loss_half": act.get("damping_n_s_m", 0) / 2,
+                 "m_x2": act.get("moving_mass_g", 0) * 2}
         rows += PNEUMATIC
     else:
         rows += SERVO

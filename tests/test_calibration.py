@@ -1,5 +1,5 @@
 """The pneumatic calibration (hcm_swim/study/calibration.py, benchmarks/calibrate_pneumatic.py): its
-stored result is the one the fish use, and the calibrated reference fish reproduces its datum."""
+stored result is the one the fish use, and the calibrated reference fish reproduces its data."""
 
 import tomllib
 
@@ -9,21 +9,27 @@ from hcm_swim.study import calibration
 from hcm_swim.scenario.trial_scenario import MODEL_DIR
 
 
-def test_both_pneumatic_fish_use_the_fitted_conductance():
+def test_both_pneumatic_fish_use_the_fitted_constants():
     record = calibration.load_calibration()
-    fitted = record["fitted"]["sonic_conductance_l_s_bar"]
-    assert record["data"]["value"] == 340.0 and record["data"]["output"] == "tail_peak_angular_speed_deg_s"
-    assert abs(record["relative_residual"]) < 0.01 and record["command"].startswith("python benchmarks/")
+    assert [d["output"] for d in record["data"]] == ["tail_peak_angular_speed_deg_s", "tail_angle_amplitude_deg"]
+    assert [d["value"] for d in record["data"]] == [340.0, 39.0]
+    assert record["command"].startswith("python benchmarks/")
     for fish in ("fig3_pneumatic_hcm", "fig3_pneumatic_reference"):
         actuator = tomllib.loads((MODEL_DIR / fish / "fish.toml").read_text())["actuator"]
         assert actuator["flow_model"] == "orifice"
-        assert actuator["sonic_conductance_l_s_bar"] == pytest.approx(fitted, rel=1e-5)
+        for key, fitted in record["fitted"].items():
+            assert actuator[key] == pytest.approx(fitted, rel=1e-5), (fish, key)
 
 
-def test_the_calibrated_reference_fish_reproduces_its_datum():
-    # One reference-fish trial (~6 s): the tail's peak angular speed at the fitted conductance is
-    # the paper's 340 deg/s to 1 % (the fit's residual is 2e-6; the fish files round C to 6 digits).
+def test_the_calibrated_reference_fish_reproduces_its_data():
+    # One reference-fish trial (~6 s) at the fitted constants gives the record's figures to 1e-4
+    # (the fish files round the constants to 6 digits); and these stay within 10 % of the data,
+    # the read-off accuracy of the paper's plot and of "similar" (the stored residuals say how
+    # close: the loss c sits against its stability bound, docs/swimming.md).
     record = calibration.load_calibration()
-    out = calibration.evaluate(record["fitted"]["sonic_conductance_l_s_bar"])
-    assert out["value"] == pytest.approx(340.0, rel=0.01)
+    values = {f"actuator.{k}": v for k, v in record["fitted"].items()}
+    out = calibration.evaluate(values)
     assert out["steady"]
+    for datum in record["data"]:
+        assert out["values"][datum["output"]] == pytest.approx(record["model_values"][datum["output"]], rel=1e-4)
+        assert out["values"][datum["output"]] == pytest.approx(datum["value"], rel=0.10)

@@ -13,8 +13,8 @@ import pytest
 from hcm_swim.study import bench, convergence
 
 # (scenario, output) -> why the defaults miss the band (measured by `hcm-swim bench`, BENCHMARKS.md).
-# On the articulated ribbon the steel clip, the pneumatic body and the reference and servo fish are
-# inside the band at their defaults. The plastic clip's and the servo body's snaps are not
+# On the articulated ribbon the steel clip, the pneumatic body and the three fish are inside the
+# band at their defaults (the HCM fish since its actuators' loss: it settles, -1.5 %). The plastic clip's and the servo body's snaps are not
 # converged in their element counts (the snap depends on how finely the short core is cut: the
 # plastic clip's tip snap is 7.78 / 8.20 / 8.31 / 8.40 ms at 28 / 42 / 56 / 84 elements; the servo
 # body's 1.87 ms at 36, 1.71 at 72).
@@ -23,10 +23,6 @@ KNOWN_OUTSIDE_BAND: dict[tuple[str, str], tuple[float, str]] = {
     ("hcm_servo_body", "snap_time_s"): (+0.088, "1.87 vs 1.71 ms: 36 elements, against 72 at the reference"),
     ("snap_plastic", "snap_time_s"): (-0.026, "8.18 vs 8.40 ms: 42 elements cut the short core in 3, "
                                                "against 6 at the reference (docs/mechanism.md)"),
-    # The HCM fish on the calibrated orifice valve does not settle (docs/swimming.md): its clip snaps
-    # every stroke for three periods, then only every 3-4, and which strokes miss depends on the
-    # step; the 15 s averages differ although each setting is deterministic.
-    ("fig3_pneumatic_hcm", "speed_m_s"): (-0.172, "13.8 vs 16.7 cm/s: an unsettled gait, not a converged speed"),
 }
 # A pinned error may move by this much (absolute, in relative-error units): the runs are
 # deterministic on one machine; 0.5 % leaves room for another CPU's rounding of a chaotic snap.

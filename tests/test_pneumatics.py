@@ -2,6 +2,7 @@
 rigid chamber's choked vent (exponential) and fill (linear ramp), the volume's work on the gas,
 the blocked moment, and the scenario's keys."""
 
+import dataclasses
 import math
 
 import pytest
@@ -118,3 +119,36 @@ def test_the_drive_reads_its_position_where_not_told():
         assert told.advance(i * 1e-4, 1e-4, 1e-3) == bound.advance(i * 1e-4, 1e-4)
     with pytest.raises(RuntimeError, match="need the pushed point's position"):
         OrificePneumaticDrive(PAIR, LINE, 150e3, 1.3, 1.0).advance(0.0, 1e-4)
+
+
+@pytest.mark.parametrize("name", ["fig3_pneumatic_hcm", "fig3_pneumatic_reference"])
+def test_the_pairs_loss_and_moving_mass_act_at_the_pushed_point(name):
+    # The pair's viscous loss c dissipates c v^2 at the pushed point's velocity v (the tendon
+    # core_push; on the clip the mean of the two core ends, which may also move apart), and its
+    # moving mass m is the sliders' armature. Against the same fish with a lossless, massless pair
+    # (the ribbon's sliders carry neither of their own), to round-off.
+    import mujoco
+
+    from hcm_swim.fish.fish_model import build_fish
+
+    s = load_trial_scenario(name)
+    a = s.design.actuator
+    assert a.damping_n_s_m > 0 and a.moving_mass_kg > 0
+    bare = dataclasses.replace(s.design, actuator=dataclasses.replace(a, damping_n_s_m=0.0, moving_mass_kg=0.0))
+    for design, c, m in ((s.design, a.damping_n_s_m, a.moving_mass_kg), (bare, 0.0, 0.0)):
+        fish = build_fish(design, s.resolution, water=s.water, coefficients=s.coefficients)
+        model, data = fish.model, mujoco.MjData(fish.model)
+        ends = [j for j in ("core_end_pos_y", "core_end_neg_y") if mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, j) >= 0]
+        dofs = [model.joint(j).dofadr[0] for j in ends]
+        for v in ([0.3, 0.3], [0.2, -0.1]):
+            data.qvel[:] = 0.0
+            data.qvel[dofs] = v[:len(dofs)]
+            mujoco.mj_forward(model, data)
+            v_tendon = data.ten_velocity[model.tendon("core_push").id]
+            power = -data.qfrc_damper[dofs] @ data.qvel[dofs]
+            # the loss is on each slider: c v_i^2 / n summed, which is c v^2 when they move together
+            expected = c * sum(vi**2 for vi in data.qvel[dofs]) / len(dofs)
+            assert power == pytest.approx(expected, rel=1e-12, abs=1e-15)
+            if v[0] == v[1] or len(dofs) == 1:
+                assert power == pytest.approx(c * v_tendon**2, rel=1e-12, abs=1e-15)
+        assert sum(model.dof_armature[dofs]) == pytest.approx(m, rel=1e-12, abs=1e-15)

@@ -50,12 +50,13 @@ def test_each_fish_compiles_and_steps_without_warnings(name):
     assert np.isfinite(a.qpos).all()
     assert stepping.warning_counts(a) == {}
     np.testing.assert_allclose(a.qpos, b.qpos, rtol=0, atol=1e-9)
-    d = s.design  # the design's mass is the paper's: head + ribbon + fin
-    assert d.head.mass_kg + d.ribbon_mass_kg + d.fin.mass_kg == pytest.approx(d.mass_kg)
+    d = s.design  # the design's mass is the paper's: head + ribbon + fin (+ the actuators' moving part)
+    moving = getattr(d.actuator, "moving_mass_kg", 0.0)
+    assert d.head.mass_kg + d.ribbon_mass_kg + d.fin.mass_kg + moving == pytest.approx(d.mass_kg)
     # ... and so is the compiled model's; 0.5 %: the fin's box geoms, the 0.1 g rivet and the
     # core-end sliders (1 mg each).
     fish, _ = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
-    assert sum(fish.model.body_mass) == pytest.approx(d.mass_kg, rel=5e-3)
+    assert sum(fish.model.body_mass) + moving == pytest.approx(d.mass_kg, rel=5e-3)
 
 
 def test_no_actuation_from_rest_gives_no_drift():

@@ -159,6 +159,11 @@ class PneumaticActuator:
         environment's first-order channels, envs.py).
       line: the valve, tube and chamber of the "orifice" flow model (pneumatics.ValveLine: ISO 6358
         flow, chamber volume growing with the bend); None for the first-order model.
+      damping_n_s_m: the pair's viscous loss at the pushed point [N s/m] (the silicone's hysteresis
+        and the actuators' own motion through the water, which the water model does not carry);
+        fitted with the valve's conductance (study/calibration.py).
+      moving_mass_kg: the part of the pair's mass that moves with the pushed point [kg] (taken
+        out of the head's).
     """
 
     chamber_area_m2: float
@@ -168,6 +173,8 @@ class PneumaticActuator:
     fill_time_s: float
     vent_time_s: float
     line: "ValveLine | None" = None
+    damping_n_s_m: float = 0.0
+    moving_mass_kg: float = 0.0
 
     @property
     def stiffness_n_m(self) -> float:
@@ -570,6 +577,16 @@ def _add_actuators(spec: mujoco.MjSpec, a) -> None:
         tendon.wrap_joint(name, 1.0 / len(ends))
     if isinstance(a, PneumaticActuator):
         kp = a.stiffness_n_m
+        # The actuators' moving mass on the core ends' sliders (armature) and their viscous loss
+        # as the sliders' joint damping, half each: MuJoCo's Euler integrates joint damping
+        # implicitly (an actuator's or a tendon's velocity term would be explicit and, at the
+        # fitted loss, unstable at the trials' step). On the sliders' 1 mg alone the damped
+        # update and the constraint solve disagree and the chain diverges, hence the mass.
+        for name in ends:
+            joint = spec.joint(name)
+            joint.armature = joint.armature + a.moving_mass_kg / len(ends)
+            if a.damping_n_s_m > 0:
+                joint.damping = [joint.damping[0] + a.damping_n_s_m / len(ends)] + list(joint.damping[1:])
         spec.add_actuator(name="bending_actuators", target="core_push", trntype=mujoco.mjtTrn.mjTRN_TENDON,
                           gainprm=[kp] + [0.0] * 9, biastype=mujoco.mjtBias.mjBIAS_AFFINE,
                           biasprm=[0.0, -kp, 0.0] + [0.0] * 7)

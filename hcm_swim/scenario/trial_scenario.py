@@ -63,7 +63,7 @@ _FISH_SECTIONS: dict[str, dict[str, Any]] = {
                  "bending_stiffness_n_m2": float,
                  "fill_time_s": float, "vent_time_s": float, "flow_model": str,
                  "sonic_conductance_l_s_bar": float, "critical_pressure_ratio": float,
-                 "chamber_volume_cm3": float, "polytropic_index": float, "horn_radius_mm": float,
+                 "chamber_volume_cm3": float, "polytropic_index": float, "damping_n_s_m": float, "moving_mass_g": float, "horn_radius_mm": float,
                  "stall_torque_n_m": float, "speed_deg_s": float, "position_tolerance_deg": float, "servo_model": str},
 }
 _TRIAL_SECTIONS: dict[str, dict[str, Any]] = {
@@ -179,6 +179,13 @@ def load_trial_scenario(scenario: str | pathlib.Path, overrides: list[str] | tup
                 f"{settings.record_every * resolution.timestep_s * 1e3:g} ms, fewer than 50 samples per "
                 f"tail-beat period ({period * 1e3:.0f} ms); hint: trial.record_every <= "
                 f"{max(1, int(period / 50 / resolution.timestep_s))}")
+        a = design.actuator
+        if isinstance(a, PneumaticActuator) and a.damping_n_s_m > 0 and not a.moving_mass_kg > 0:
+            # The loss is joint damping on the core ends' sliders (implicit in MuJoCo's Euler); on
+            # their 1 mg alone the step's constraint solve and the damped update disagree and the
+            # chain diverges (measured): the pair's moving mass must be there.
+            raise ScenarioError("actuator.damping_n_s_m > 0 needs actuator.moving_mass_g > 0 (the mass that moves "
+                                "with the pushed point, on which the loss acts)")
         if resolution.timestep_s is not None:
             check_step_count(settings.duration_s / resolution.timestep_s, "trial.duration_s / sim.timestep_s",
                              "a shorter --duration or a larger sim.timestep_s")
@@ -255,10 +262,13 @@ def design_from_tables(name: str, tables: dict[str, Any]) -> FishDesign:
                                    head_t["height_mm"] * 1e-3, 1.0, head_t.get("motion", "planar"),
                                    head_t.get("mass_centre_below_mm", 0.0) * 1e-3),
                         fin, actuator, fish["body_length_mm"] * 1e-3, mass, options, strip)
-    head_mass = mass - design.ribbon_mass_kg - fin.mass_kg
+    # (the pneumatic pair's moving part rides on the core ends, not in the head)
+    moving = getattr(actuator, "moving_mass_kg", 0.0)
+    head_mass = mass - design.ribbon_mass_kg - fin.mass_kg - moving
     if head_mass <= 0:
         raise ScenarioError(f"fish {name!r}: fish.mass_g = {fish['mass_g']} g leaves no mass for the head "
-                            f"(ribbon {design.ribbon_mass_kg * 1e3:.2f} g, fin {fin.mass_kg * 1e3:.2f} g)")
+                            f"(ribbon {design.ribbon_mass_kg * 1e3:.2f} g, fin {fin.mass_kg * 1e3:.2f} g, "
+                            f"actuator.moving_mass_g {moving * 1e3:.2f} g)")
     return dataclasses.replace(design, head=dataclasses.replace(design.head, mass_kg=head_mass))
 
 
@@ -275,16 +285,21 @@ def _pneumatic(act_t: dict[str, Any]) -> PneumaticActuator:
     model = act_t.get("flow_model", "first_order")
     geometry = (act_t["chamber_area_mm2"] * 1e-6, act_t["lever_mm"] * 1e-3, act_t["length_mm"] * 1e-3,
                 act_t["bending_stiffness_n_m2"])
+    damping, moving_kg = act_t.get("damping_n_s_m", 0.0), act_t.get("moving_mass_g", 0.0) * 1e-3
+    for key, value in (("damping_n_s_m", damping), ("moving_mass_g", moving_kg)):
+        if not (math.isfinite(value) and value >= 0):
+            raise ScenarioError(f"actuator.{key} must be a finite number >= 0, got {act_t[key]}")
     # A fish file may carry both models' constants (the shipped ones do, so that either runs
     # with --set actuator.flow_model=...); flow_model picks the one used.
     if model == "first_order":
-        return PneumaticActuator(*geometry, act_t["fill_time_s"], act_t["vent_time_s"])
+        return PneumaticActuator(*geometry, act_t["fill_time_s"], act_t["vent_time_s"], damping_n_s_m=damping,
+                                 moving_mass_kg=moving_kg)
     if model != "orifice":
         raise ScenarioError(f"actuator.flow_model must be 'first_order' or 'orifice', got {model!r}")
     line = ValveLine(act_t["sonic_conductance_l_s_bar"] * 1e-8, act_t["critical_pressure_ratio"],
                      act_t["chamber_volume_cm3"] * 1e-6, act_t.get("polytropic_index", 1.2))
     tau = line.choked_vent_time_s()
-    return PneumaticActuator(*geometry, tau, tau, line)
+    return PneumaticActuator(*geometry, tau, tau, line, damping, moving_kg)
 
 
 def _require(name: str, section: str, table: dict[str, Any], keys) -> None:

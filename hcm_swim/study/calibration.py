@@ -1,16 +1,24 @@
 """Calibration of actuator constants against actuator-level observations (issue 12, item 3).
 
-Only actuator constants are fitted, and only to the tail's kinematics, never to a swimming speed:
-the pneumatic valve line's sonic conductance C (pneumatics.ValveLine) is fitted so that the
-reference fish's tail (paper Fig. 3C: ~340 deg/s peak at 1.3 Hz and 150 kPa) moves as measured;
-the HCM fish's tail speed and all three swimming speeds are then predictions.
+Only actuator constants are fitted, and only to the tail's kinematics, never to a swimming speed.
+The reference fish's tail (paper Fig. 3C, 1.3 Hz and 150 kPa) gives two data: its peak angular
+speed, ~340 deg/s, and its amplitude, which the text calls similar to the HCM fish's (whose clip
+gives psi_l = 39 deg). Two constants of the pneumatic pair are fitted to them: the valve line's
+sonic conductance C (pneumatics.ValveLine), which sets how fast the chambers fill, and the pair's
+viscous loss c (``actuator.damping_n_s_m``), which sets how fast the tail may follow. The HCM
+fish's tail speed and all three swimming speeds are then predictions.
 
-The fit is scipy.optimize.least_squares on log10(C) (C spans decades; one trial per evaluation,
-forward differences of 2 % in log C, a coarse tolerance: the observation is read off a plot to a
-few per cent). ``benchmarks/calibrate_pneumatic.py`` runs it and writes the result with its data
-and command to ``models/fig3_pneumatic_reference/calibration.json``; the fitted value goes into
-both pneumatic fish files (same actuators, paper), tests/test_calibration.py checks they agree
-and that the calibrated fish reproduces its datum.
+The fit is scipy.optimize.least_squares on log10 of both constants (they span decades; one trial
+per evaluation, forward differences of 2 %, a coarse tolerance: the data are read off a plot to a
+few per cent), on relative residuals. ``benchmarks/calibrate_pneumatic.py`` runs it and writes the
+result with its data and command to ``models/fig3_pneumatic_reference/calibration.json``; the
+fitted values go into both pneumatic fish files (same actuators, paper), and
+tests/test_calibration.py checks they agree and that the calibrated fish reproduces its data.
+
+Why two data (disclosed, docs/swimming.md): the first calibration fitted C alone to the peak
+speed; the fitted reference tail then swung only 22.6 deg, half the paper's amplitude, because the
+model's tail moved in jerks (peak / amplitude 15 /s against 8.2 /s for the paper's near-sinusoid
+at 1.3 Hz). The actuators' loss, absent until then, is what shapes the waveform.
 """
 
 from __future__ import annotations
@@ -26,6 +34,7 @@ import mujoco
 import numpy as np
 
 from hcm_swim.scenario.trial_scenario import MODEL_DIR, load_trial_scenario
+from hcm_swim.stepping import SimulationDiverged
 
 CALIBRATION_FILE = MODEL_DIR / "fig3_pneumatic_reference" / "calibration.json"
 
@@ -40,54 +49,73 @@ class Observation:
     source: str
 
 
-# Paper Fig. 3C (and text): the reference fish's tail at ~340 deg/s at 1.3 Hz, 150 kPa.
+# Paper Fig. 3C (and text): the reference fish's tail at 1.3 Hz, 150 kPa.
 REFERENCE_TAIL = Observation("fig3_pneumatic_reference", "tail_peak_angular_speed_deg_s", 340.0,
                              "Xiong, Chen, Lipson: Fig. 3C and text ('the reference one of 340 deg/s')")
-PARAMETER = "actuator.sonic_conductance_l_s_bar"
+REFERENCE_AMPLITUDE = Observation(
+    "fig3_pneumatic_reference", "tail_angle_amplitude_deg", 39.0,
+    "Xiong, Chen, Lipson: Fig. 3C and text ('The two fish robots have similar undulation amplitude'), "
+    "the HCM fish's being its clip's psi_l = 39 deg (text)")
+OBSERVATIONS = (REFERENCE_TAIL, REFERENCE_AMPLITUDE)
+# The fitted constants (scenario keys) and the bounds of their log10 (C [dm^3/(s bar)], c [N s/m]).
+PARAMETERS = ("actuator.sonic_conductance_l_s_bar", "actuator.damping_n_s_m")
+LOG10_BOUNDS = ((-3.0, 0.0), (-1.0, 2.0))
+DIVERGED_RESIDUAL = 10.0  # a trial that diverges counts as far from the data (the fit backs off)
 
 
-def evaluate(conductance_l_s_bar: float, observation: Observation = REFERENCE_TAIL,
+def evaluate(values: dict[str, float], observations: tuple[Observation, ...] = OBSERVATIONS,
              overrides: tuple[str, ...] = ()) -> dict[str, Any]:
-    """Runs the observation's trial at a conductance [dm^3/(s bar)]; returns its figures."""
+    """Runs the observations' trial (they share one) at the given constants; returns its figures."""
     from hcm_swim.api import run_trial_scenario
 
-    scenario = load_trial_scenario(observation.scenario,
-                                   ["actuator.flow_model=orifice", f"{PARAMETER}={conductance_l_s_bar!r}", *overrides])
+    (scenario_name,) = {o.scenario for o in observations}
+    settings = [f"{key}={value!r}" for key, value in values.items()]
+    scenario = load_trial_scenario(scenario_name, ["actuator.flow_model=orifice", *settings, *overrides])
     t0 = time.perf_counter()
     result = run_trial_scenario(scenario)
     s = result.summary
-    return {"sonic_conductance_l_s_bar": conductance_l_s_bar, "value": float(getattr(s, observation.output)),
+    return {**{key.split(".", 1)[1]: value for key, value in values.items()},
+            "values": {o.output: float(getattr(s, o.output)) for o in observations},
             "steady": s.steady, "crossings_per_period": s.crossings_per_period,
             "sim_time_s": float(result.time_s[-1]), "wall_time_s": time.perf_counter() - t0}
 
 
-def calibrate(initial_l_s_bar: float = 0.02, observation: Observation = REFERENCE_TAIL,
+def calibrate(initial: tuple[float, float] = (0.025, 20.0), observations: tuple[Observation, ...] = OBSERVATIONS,
               overrides: tuple[str, ...] = (), log=print) -> dict[str, Any]:
-    """Fits C so that the observation's trial reproduces its value; returns the record."""
+    """Fits the PARAMETERS so that the observations' trial reproduces their values; returns the record."""
     from scipy.optimize import least_squares
 
     history: list[dict[str, Any]] = []
 
     def residual(x: np.ndarray) -> np.ndarray:
-        record = evaluate(float(10.0 ** x[0]), observation, overrides)
+        values = {key: float(10.0 ** v) for key, v in zip(PARAMETERS, x)}
+        try:
+            record = evaluate(values, observations, overrides)
+        except SimulationDiverged as err:
+            history.append({**{k.split(".", 1)[1]: v for k, v in values.items()}, "diverged": str(err)})
+            log(f"  {values}: diverged")
+            return np.full(len(observations), DIVERGED_RESIDUAL)
         history.append(record)
-        log(f"  C = {record['sonic_conductance_l_s_bar']:.5g} dm^3/(s bar): {observation.output} = "
-            f"{record['value']:.1f} (target {observation.value:g}), {record['wall_time_s']:.1f} s")
-        return np.array([(record["value"] - observation.value) / observation.value])
+        log("  " + ", ".join(f"{k.split('.', 1)[1]} = {v:.5g}" for k, v in values.items()) + ": "
+            + ", ".join(f"{o.output} = {record['values'][o.output]:.1f} (target {o.value:g})" for o in observations)
+            + f", {record['wall_time_s']:.1f} s")
+        return np.array([(record["values"][o.output] - o.value) / o.value for o in observations])
 
-    fit = least_squares(residual, x0=[math.log10(initial_l_s_bar)], bounds=([-3.0], [0.0]), diff_step=[0.02],
-                        xtol=1e-3, ftol=1e-4, method="trf")
-    best = float(10.0 ** fit.x[0])
-    final = evaluate(best, observation, overrides)
+    lower, upper = zip(*LOG10_BOUNDS)
+    fit = least_squares(residual, x0=[math.log10(v) for v in initial], bounds=(lower, upper),
+                        diff_step=[0.02] * len(PARAMETERS), xtol=1e-3, ftol=1e-4, method="trf")
+    best = {key: float(10.0 ** v) for key, v in zip(PARAMETERS, fit.x)}
+    final = evaluate(best, observations, overrides)
     return {
-        "parameter": PARAMETER,
-        "fitted": {"sonic_conductance_l_s_bar": best},
-        "data": dataclasses.asdict(observation),
-        "model_value": final["value"],
-        "relative_residual": (final["value"] - observation.value) / observation.value,
+        "parameters": list(PARAMETERS),
+        "fitted": {key.split(".", 1)[1]: value for key, value in best.items()},
+        "data": [dataclasses.asdict(o) for o in observations],
+        "model_values": final["values"],
+        "relative_residuals": {o.output: (final["values"][o.output] - o.value) / o.value for o in observations},
         "final_trial": final,
         "evaluations": history,
-        "optimizer": {"method": "scipy.optimize.least_squares (trf, log10 C in [-3, 0], diff_step 0.02)",
+        "optimizer": {"method": "scipy.optimize.least_squares (trf, log10 of each constant within "
+                                f"{list(LOG10_BOUNDS)}, diff_step 0.02)",
                       "nfev": int(fit.nfev), "status": int(fit.status), "message": str(fit.message)},
         "overrides": list(overrides),
         "command": "python benchmarks/calibrate_pneumatic.py",

@@ -46,7 +46,7 @@
 
   <worldbody>
     <body name="head">
-      <inertial pos="-0.03 0 0" mass="0.0409159" diaginertia="8.80511e-06 1.28967e-05 1.06381e-05"/>
+      <inertial pos="-0.03 0 0" mass="0.0398159" diaginertia="8.56839e-06 1.255e-05 1.03521e-05"/>
       <joint name="head_x" type="slide" axis="1 0 0"/>
       <joint name="head_y" type="slide" axis="0 1 0"/>
       <joint name="head_yaw"/>
@@ -317,13 +317,13 @@
         </body>
         <body name="core_end_pos" pos="0 0 0.0125">
           <joint name="core_end_pos_x" type="slide" axis="1 0 0"/>
-          <joint name="core_end_pos_y" type="slide" axis="0 1 0"/>
+          <joint name="core_end_pos_y" type="slide" armature="0.00055" damping="12.5" axis="0 1 0"/>
           <joint name="core_end_pos_z" type="slide"/>
           <geom size="0.001" contype="0" conaffinity="0" group="4" mass="1e-06"/>
         </body>
         <body name="core_end_neg" pos="0 0 -0.0125">
           <joint name="core_end_neg_x" type="slide" axis="1 0 0"/>
-          <joint name="core_end_neg_y" type="slide" axis="0 1 0"/>
+          <joint name="core_end_neg_y" type="slide" armature="0.00055" damping="12.5" axis="0 1 0"/>
           <joint name="core_end_neg_z" type="slide"/>
           <geom size="0.001" contype="0" conaffinity="0" group="4" mass="1e-06"/>
         </body>

@@ -46,7 +46,7 @@
 
   <worldbody>
     <body name="head">
-      <inertial pos="-0.03 0 0" mass="0.0407017" diaginertia="8.75901e-06 1.28292e-05 1.05825e-05"/>
+      <inertial pos="-0.03 0 0" mass="0.0396017" diaginertia="8.52229e-06 1.24825e-05 1.02965e-05"/>
       <joint name="head_x" type="slide" axis="1 0 0"/>
       <joint name="head_y" type="slide" axis="0 1 0"/>
       <joint name="head_yaw"/>
@@ -190,7 +190,7 @@
       </body>
       <body name="core_end_pos" pos="0.03125 0 0">
         <joint name="core_end_pos_x" type="slide" axis="1 0 0"/>
-        <joint name="core_end_pos_y" type="slide" axis="0 1 0"/>
+        <joint name="core_end_pos_y" type="slide" armature="0.0011" damping="25" axis="0 1 0"/>
         <joint name="core_end_pos_z" type="slide"/>
         <geom size="0.001" contype="0" conaffinity="0" group="4" mass="1e-06"/>
       </body>
