@@ -143,6 +143,7 @@ def _trial_cases():
         ("actuator.chamber_area_mm2=0", "actuator.chamber_area_mm2"),
         ("actuator.damping_n_s_m=-1", "actuator.damping_n_s_m"),
         ("actuator.moving_mass_g=0", "actuator.moving_mass_g"),
+        ("clip.ribbon=flex", "clip.ribbon"),
         ("clip.theta_deg=10", "clip.theta_deg"),
         ("sim.elements=100000", "sim.elements"),
         ("sim.timestep_s=0.5", "sim.timestep_s"),

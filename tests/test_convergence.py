@@ -47,12 +47,13 @@ def test_timestep_error_shrinks_at_first_order():
 
 def test_divergence_of_a_trial_is_caught_with_time_cause_and_hint():
     # The strip-bodied reference fish on the flex ribbon at 2 ms and twice its pressure, driven by
-    # the first-order chamber model (the orifice's slower fill does not drive it that hard), runs
-    # away at t = 1.174 s (measured; the articulated ribbon refuses a step above its stable one
-    # before running). The stability map records it as diverged, naming the time, cause and body.
+    # the first-order chamber model (the orifice's slower fill does not drive it that hard) and
+    # without the actuators' loss (which the flex ribbon cannot carry), runs away at t = 0.81 s
+    # (measured; the articulated ribbon refuses a step above its stable one before running). The
+    # stability map records it as diverged, naming the time, cause and body.
     row = stability.run_case("fig3_pneumatic_reference",
                              ("clip.ribbon=flex", "sim.timestep_s=0.002", "drive.pressure_kpa=300.0",
-                              "actuator.flow_model=first_order"))
+                              "actuator.flow_model=first_order", "actuator.damping_n_s_m=0"))
     assert row["status"] == "diverged"
     assert 0.5 < row["time_s"] < 1.5
     assert row["cause"].startswith(("runaway velocity", "mjWARN_BAD"))

@@ -39,24 +39,36 @@ def test_pneumatic_shell_clip_is_bent_and_near_theory(pneumatic, assembled):
     assert abs(up.psi_l_halves_deg["pos"] - up.psi_l_halves_deg["neg"]) < 0.1
     # The two buckling sides are mirror states.
     assert down.psi_l_deg == pytest.approx(-up.psi_l_deg, abs=0.1)
-    # Tolerance vs the closed-form theory (35.6 deg): the shell must lie 15-55 % ABOVE it. Why
-    # above: MuJoCo 4.0.1's 2D hinge bending is ~2.2x too stiff in twist on this mesh while its
-    # bending is ~right (test_strip_calibration below), and psi_l scales like (GJ / EI)^(1/4)
-    # (theory.py: P_cr ~ sqrt(EI GJ), psi ~ sqrt(P_cr delta / EI)), i.e. +20-25 %; the coarse
-    # 10 x 2 mesh adds ~+9 % over the 30 x 6 mesh (49.1 vs 44.9 deg). Measured ratio: 1.38.
+    # Tolerance vs the closed-form theory (35.6 deg): the shell lies ABOVE it. Before MuJoCo 4.2
+    # its 2D hinge bending was ~2.2x too stiff in twist on this mesh (test_strip_calibration), and
+    # psi_l scales like (GJ / EI)^(1/4) (theory.py: P_cr ~ sqrt(EI GJ), psi ~ sqrt(P_cr delta /
+    # EI)), +20-25 %; the coarse 10 x 2 mesh adds ~+9 % over 30 x 6 (49.1 vs 44.9 deg): measured
+    # ratio 1.38. From 4.2 (Crouzeix-Raviart bending, twist within 15 %) the 10 x 2 shell gives
+    # 47.0 deg (ratio 1.32) and 30 x 6 42.2 deg (1.18): the excess over the rod theory is not the
+    # twist alone (docs/mechanism.md, "The 2D shell on MuJoCo 4.2").
     ratio = up.psi_l_deg / theory(pneumatic.geometry, pneumatic.material).psi_l_deg
-    assert 1.15 < ratio < 1.55, ratio
+    low, high = (1.25, 1.55) if _mujoco_release() < (4, 2) else (1.2, 1.45)
+    assert low < ratio < high, ratio
     assert up.max_membrane_strain < 5e-3  # the sheet closes by buckling, not by stretching
 
 
+def _mujoco_release() -> tuple[int, int]:
+    return tuple(int(part) for part in mujoco.__version__.split(".")[:2])
+
+
 def test_strip_calibration():
-    """Straight cantilever strip (the pneumatic ribbon's half: 87.5 x 15 x 0.381 mm, plastic):
-    bending is within 15 % of E h t^3 / 12, twist is 1.8-2.7x too stiff (measured 2.24 at 10 x 2,
-    2.18 at 20 x 4 staggered; 3.2-11x with right-triangle meshes). If a MuJoCo update fixes the
-    twist of 2D shells this test fails: re-measure the shell clip then."""
+    """Straight cantilever strip (the pneumatic ribbon's half: 87.5 x 15 x 0.381 mm, plastic),
+    10 x 2 staggered, against E h t^3 / 12 and G h t^3 / 3. MuJoCo before 4.2 (discrete-hinge
+    bending): bending within 15 %, twist 1.8-2.7x too stiff (measured 0.87 and 2.24). MuJoCo 4.2
+    replaced it with Crouzeix-Raviart bending (its changelog: "fixing diagonal anisotropy (up to
+    2.8x)"): measured 1.08 and 1.15, converging with the mesh (1.06 and 1.07 at 40 x 8). The
+    bands fail if a later release moves either again: re-measure the shell clip then."""
     s = shell_clip.strip_stiffness(0.0875, 0.015, 0.381e-3, PLASTIC, 10, 2)
     assert 0.85 < s.bending_ratio < 1.15, s
-    assert 1.8 < s.torsion_ratio < 2.7, s
+    if _mujoco_release() < (4, 2):
+        assert 1.8 < s.torsion_ratio < 2.7, s
+    else:
+        assert 0.9 < s.torsion_ratio < 1.25, s
 
 
 @pytest.mark.parametrize("kwargs, match", [

@@ -85,6 +85,20 @@ interpolated to the true GJ/EI = 1: ~38.2 deg. So refining the mesh at a fixed t
 converges psi_l, but to a value biased by the shape-dependent twist/bending ratio, and no mesh
 has both stiffnesses right. The numbers above are therefore a benchmark of MuJoCo's shell, not an
 independent reference for psi_l; the GJ/EI-interpolated value is the closest thing to one.
+
+MuJoCo 4.2.0 (2026-12-24, same sources; measured with the same calls): its 2D bending is now
+Crouzeix-Raviart (changelog 4.2.0: "fixing diagonal anisotropy (up to 2.8x)"), and the staggered
+mesh has both stiffnesses right to within ~15 %, converging with the mesh: EI 1.08 / 1.08 / 1.06,
+GJ 1.15 / 1.09 / 1.07 at 10x2 / 20x4 / 40x8 (20x6: EI 1.17, GJ 1.09). Right triangles ("rows")
+are still too stiff in twist (20x4: EI 0.99, GJ 3.20; 40x4: 1.03, 4.15). psi_l [deg] at 10x2 /
+20x4 / 30x6, staggered:
+
+  hcm_pneumatic_body: 47.0 / 42.8 / 42.2;  hcm_servo_body: 33.8 / 30.5 / 29.9;
+  snap_plastic: 65.1 / 66.8 / 67.1.
+
+On 4.2 the shell is therefore an independent reference for psi_l, to the extent its mesh
+converges (docs/mechanism.md, "The 2D shell on MuJoCo 4.2"). Each assembly took 0.2 / 1 / 2.4 s
+of wall time on 2026-12-24's machine (4.1.0: 0.25 / 1.9 / 7 s).
 """
 
 from __future__ import annotations

@@ -186,6 +186,14 @@ def load_trial_scenario(scenario: str | pathlib.Path, overrides: list[str] | tup
             # chain diverges (measured): the pair's moving mass must be there.
             raise ScenarioError("actuator.damping_n_s_m > 0 needs actuator.moving_mass_g > 0 (the mass that moves "
                                 "with the pushed point, on which the loss acts)")
+        if isinstance(a, PneumaticActuator) and a.damping_n_s_m > 0 and design.clip_options.ribbon == "flex":
+            # On the flex ribbon the core ends' sliders are the flex's vertex bodies, and MuJoCo
+            # (4.2 and later) refuses joint damping on those ("use flex elasticity or edge damping
+            # instead"); refused on every release, so that a flex fish runs the same everywhere.
+            raise ScenarioError("actuator.damping_n_s_m > 0 needs clip.ribbon = 'articulated': the loss is joint "
+                                "damping on the core ends, which on the flex ribbon are flex vertex bodies, where "
+                                "MuJoCo 4.2 and later allow none (hint: --set actuator.damping_n_s_m=0 runs the flex fish without "
+                                "the actuators' loss)")
         if resolution.timestep_s is not None:
             check_step_count(settings.duration_s / resolution.timestep_s, "trial.duration_s / sim.timestep_s",
                              "a shorter --duration or a larger sim.timestep_s")
