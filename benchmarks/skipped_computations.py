@@ -40,6 +40,7 @@ import numpy as np
 from mujoco import rollout
 
 from hcm_swim.water import fluid, water_plugin
+from hcm_swim.fish.assembled import assembled_fish
 from hcm_swim.trial import swim
 from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
@@ -101,8 +102,8 @@ def run(scenario, repeats: int, observers=(), terms=None, **settings):
 def trajectory(scenario):
     """The shipped trial stepped once in C with the water plugin: (bare model, model with water,
     the full states after each step, the controls, the state spec)."""
-    fish, data = swim.prepare(scenario.design, scenario.resolution, scenario.assembly, water=scenario.water,
-                              coefficients=scenario.coefficients)
+    fish, data = assembled_fish(scenario.design, scenario.resolution, scenario.assembly, water=scenario.water,
+                                coefficients=scenario.coefficients)
     bare = fish.model
     wet, wet_data = water_plugin.fish_with_water(fish, data, scenario.terms)
     fish.clip.model = wet
@@ -189,7 +190,7 @@ def breakdown(name: str, repeats: int) -> None:
 
 def skipped(name: str, duration: float, repeats: int) -> None:
     scenario = load_trial_scenario(name, ["trial.transient_s=0.7"], duration_s=duration)
-    swim.prepare(scenario.design, scenario.resolution, scenario.assembly)  # fill the assembly cache
+    assembled_fish(scenario.design, scenario.resolution, scenario.assembly)  # fill the assembly cache
     base, base_wall = run(scenario, repeats)
     s0 = base.summary
     rows = [("as shipped (plugin, rollout, record every 0.5 ms)", base_wall, s0)]
@@ -221,10 +222,10 @@ def skipped(name: str, duration: float, repeats: int) -> None:
         except Exception as err:  # a change that makes the run fail is a result too
             rows.append((label, float("nan"), f"{type(err).__name__}: {str(err).splitlines()[0][:90]}"))
     t0 = time.process_time()
-    swim.prepare(scenario.design, scenario.resolution, scenario.assembly, use_cache=True)
+    assembled_fish(scenario.design, scenario.resolution, scenario.assembly, use_cache=True)
     cached = time.process_time() - t0
     t0 = time.process_time()
-    swim.prepare(scenario.design, scenario.resolution, scenario.assembly, use_cache=False)
+    assembled_fish(scenario.design, scenario.resolution, scenario.assembly, use_cache=False)
     fresh = time.process_time() - t0
     print(f"\n{name}: {duration:g} s trial, steady window after {s0.window_start_s:.2f} s ({s0.periods} periods)")
     print(f"{'variant':<52}{'CPU [s]':>9}{'vs shipped':>12}{'speed [cm/s]':>14}{'d speed':>9}{'tail amp':>10}"
@@ -237,7 +238,7 @@ def skipped(name: str, duration: float, repeats: int) -> None:
         da = (s.tail_angle_amplitude_deg - s0.tail_angle_amplitude_deg) / s0.tail_angle_amplitude_deg
         print(f"{label:<52}{wall:>9.2f}{wall / base_wall - 1:>+11.0%} {100 * s.speed_m_s:>13.2f}{d:>+9.1%}"
               f"{s.tail_angle_amplitude_deg:>10.2f}{da:>+8.1%}")
-    print(f"assembled state from the cache: prepare {cached:.2f} s; re-assembled: {fresh:.2f} s")
+    print(f"assembled state from the cache: assembled_fish {cached:.2f} s; re-assembled: {fresh:.2f} s")
 
 
 def main(argv=None) -> int:

@@ -28,6 +28,7 @@ import numpy as np
 import hcm_swim
 from hcm_swim.water import fluid, water_plugin
 from hcm_swim import stepping
+from hcm_swim.fish.assembled import assembled_fish
 from hcm_swim.trial import swim
 from hcm_swim.fish.actuators import PneumaticDrive, ServoDrive
 from hcm_swim.fish.fish_model import PneumaticActuator
@@ -60,7 +61,7 @@ def _best(fn, repeats):
 
 def measure(name: str, overrides: list[str], steps: int, repeats: int) -> dict:
     s = hcm_swim.load_trial_scenario(name, overrides)
-    fish, data = swim.prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    fish, data = assembled_fish(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
     m = fish.model
     m_w, _ = water_plugin.fish_with_water(fish, data, s.terms)
     state = np.empty(mujoco.mj_stateSize(m, INTEGRATION))

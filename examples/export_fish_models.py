@@ -8,13 +8,13 @@ each carries its water (the hcm.water plugin) and its drive's control range.
 import pathlib
 
 from hcm_swim.fish.export import export_fish
-from hcm_swim.trial.swim import prepare
+from hcm_swim.fish.assembled import assembled_fish
 from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 MODELS = pathlib.Path(__file__).resolve().parent.parent / "models"
 
 for name in ("fig3_pneumatic_hcm", "fig3_pneumatic_reference", "fig4_servo"):
     s = load_trial_scenario(name)
-    fish, data = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    fish, data = assembled_fish(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
     export_fish(fish, data, MODELS / name, s.drive, s.terms)
     print(f"wrote {MODELS / name / 'fish.xml'} and scene.xml")

@@ -46,7 +46,8 @@ from dm_control.rl import control
 from dm_control.suite import base
 from dm_env import specs
 
-from hcm_swim.trial import effort, swim
+from hcm_swim.trial import effort
+from hcm_swim.fish.assembled import assembled_fish
 from hcm_swim import stepping
 from hcm_swim.water import water_plugin
 from hcm_swim.fish.actuators import PneumaticChannels, ServoHorn
@@ -260,10 +261,11 @@ def load(name: str, task: str = "swim", *, overrides: list[str] | tuple[str, ...
 
 
 def make_physics(scenario: TrialScenario, use_cache: bool = True) -> FishPhysics:
-    """The scenario's fish, assembled (swim.prepare) and put in water (the hcm.water plugin)."""
+    """The scenario's fish, assembled (``fish.assembled.assembled_fish``) and put in water (the hcm.water
+    plugin)."""
     with stepping.quiet_mujoco_warnings():
-        fish, data = swim.prepare(scenario.design, scenario.resolution, scenario.assembly, scenario.settings.tethered,
-                                  scenario.water, scenario.coefficients, use_cache, scenario.settings.mirror)
+        fish, data = assembled_fish(scenario.design, scenario.resolution, scenario.assembly,
+                                    scenario.settings.tethered, scenario.water, scenario.coefficients, use_cache, scenario.settings.mirror)
         model, data = water_plugin.fish_with_water(fish, data, scenario.terms)
     state = np.empty(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_INTEGRATION))
     mujoco.mj_getState(model, data, state, mujoco.mjtState.mjSTATE_INTEGRATION)

@@ -188,7 +188,8 @@ def quiet_mujoco_warnings() -> Iterator[None]:
 class ElasticEnergyMeter:
     """Tracks the elastic energy of the rods by the work of MuJoCo's spring forces [J].
 
-    MuJoCo's energy computation (``mjENBL_ENERGY``) leaves out the 1D-flex (rod) elasticity, so the
+    MuJoCo's energy computation (``mjENBL_ENERGY``) left out the 1D-flex (rod) elasticity until
+    4.2 (whose changelog adds its bending and twist), so, to give the same figure on every release, the
     stored energy is accumulated as U(q_{k+1}) = U(q_k) - dq_k . (f(q_k) + f(q_{k+1})) / 2, with f the
     conservative ``qfrc_spring`` (damping is in ``qfrc_damper``) and dq_k = dt * v_{k+1}, the
     discrete integrator's position increment: the trapezoid rule, O(dt^2) per step. ``mj_step``

@@ -216,10 +216,10 @@ def test_trailing_edge_work_is_the_energy_left_in_the_wake():
 def test_normal_rates_are_the_time_derivative_of_the_normals():
     # dn/dt is computed from velocities (ribbon: the tangent's and the head's rates; rigid panels:
     # omega x n); it must match a central finite difference of the normals along the motion.
-    from hcm_swim.trial.swim import prepare
+    from hcm_swim.fish.assembled import assembled_fish
     from hcm_swim.scenario.trial_scenario import load_trial_scenario
     s = load_trial_scenario("fig3_pneumatic_hcm")
-    fish, data = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    fish, data = assembled_fish(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
     model = fish.model
     fm = fluid.FluidModel(model, fish.panels, s.water, s.terms, lateral_body=fish.head_id)
     data.qvel[:] = np.random.default_rng(3).normal(0.0, 0.2, model.nv)
@@ -251,10 +251,10 @@ def _plastic(model, data):
 def test_added_mass_update_equals_the_dense_sum_on_a_fish():
     # The chain-sparse update of MuJoCo's CSR mass matrix must equal sum_k m_a J_n^T J_n computed
     # densely from mj_jac, including the couplings between a vertex's slides and the head's DOFs.
-    from hcm_swim.trial.swim import prepare
+    from hcm_swim.fish.assembled import assembled_fish
     from hcm_swim.scenario.trial_scenario import load_trial_scenario
     s = load_trial_scenario("fig4_servo")
-    fish, data = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    fish, data = assembled_fish(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
     model = fish.model
     fm = fluid.FluidModel(model, fish.panels, s.water, s.terms, lateral_body=fish.head_id)
     mujoco.mj_step1(model, data)
@@ -306,10 +306,10 @@ def test_rigid_panel_added_mass_conserves_energy():
 
 def test_rigid_velocity_products_equal_mj_jacdot_per_panel():
     """The per-body vectorised Kirchhoff terms equal one mj_jacDot / mj_jacBody per panel."""
-    from hcm_swim.trial import swim
+    from hcm_swim.fish.assembled import assembled_fish
     from hcm_swim.scenario import trial_scenario
     sc = trial_scenario.load_trial_scenario("fig4_servo")
-    fish, data = swim.prepare(sc.design, sc.resolution, sc.assembly)
+    fish, data = assembled_fish(sc.design, sc.resolution, sc.assembly)
     m = fish.model
     fm = fluid.FluidModel(m, fish.panels, sc.water, sc.terms, lateral_body=fish.head_id)
     data.qvel[:] = np.random.default_rng(0).normal(size=m.nv) * 0.1

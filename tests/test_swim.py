@@ -12,7 +12,8 @@ from hcm_swim.water import fluid
 from hcm_swim import stepping
 from hcm_swim.cli import main
 from hcm_swim.scenario import ScenarioError
-from hcm_swim.trial.swim import Drive, TrialSettings, prepare, run_trial
+from hcm_swim.fish.assembled import assembled_fish
+from hcm_swim.trial.swim import Drive, TrialSettings, run_trial
 from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 TRIALS = ("fig3_pneumatic_hcm", "fig3_pneumatic_reference", "fig4_servo")
@@ -28,7 +29,7 @@ def _run(s, **settings):
 
 
 def _step_fish(s, iterations, steps=60):
-    fish, data = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    fish, data = assembled_fish(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
     model = fish.model
     model.opt.iterations = iterations
     fm = fluid.FluidModel(model, fish.panels, s.water, s.terms, lateral_body=fish.head_id,
@@ -55,7 +56,7 @@ def test_each_fish_compiles_and_steps_without_warnings(name):
     assert d.head.mass_kg + d.ribbon_mass_kg + d.fin.mass_kg + moving == pytest.approx(d.mass_kg)
     # ... and so is the compiled model's; 0.5 %: the fin's box geoms, the 0.1 g rivet and the
     # core-end sliders (1 mg each).
-    fish, _ = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    fish, _ = assembled_fish(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
     assert sum(fish.model.body_mass) + moving == pytest.approx(d.mass_kg, rel=5e-3)
 
 
@@ -264,7 +265,7 @@ def test_sensors_give_the_per_state_outputs():
     # same states (the assembled fish, then its joints turned at random): head pose, tail angle
     # and trailing edge to rounding.
     s = _short("fig3_pneumatic_hcm")
-    fish, data = prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+    fish, data = assembled_fish(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
     assert fish.records_from_sensors
     rng = np.random.default_rng(1)
     for _ in range(3):

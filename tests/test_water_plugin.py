@@ -18,6 +18,7 @@ import pytest
 import hcm_swim
 from hcm_swim.water import fluid, water_plugin
 from hcm_swim import stepping
+from hcm_swim.fish.assembled import assembled_fish
 from hcm_swim.trial import swim
 from hcm_swim.fish.actuators import PneumaticDrive, ServoDrive
 from hcm_swim.fish.fish_model import PneumaticActuator
@@ -42,13 +43,13 @@ RTOL = 1e-10
 
 @pytest.fixture(scope="module")
 def fish():
-    """The shipped fish at 24 elements, assembled as swim.prepare puts them (name -> (scenario,
+    """The shipped fish at 24 elements, assembled as fish.assembled.assembled_fish puts them (name -> (scenario,
     FishModel, MjData))."""
     out = {}
     with stepping.quiet_mujoco_warnings():
         for name in FISH:
             s = hcm_swim.load_trial_scenario(name, ["sim.elements=24"])
-            f, d = swim.prepare(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
+            f, d = assembled_fish(s.design, s.resolution, s.assembly, water=s.water, coefficients=s.coefficients)
             out[name] = (s, f, d)
     return out
 

@@ -412,7 +412,8 @@ class FishModel:
 def build_fish(design: FishDesign, resolution: Resolution = Resolution(), tethered: bool = False,
                water: fluid.Water = fluid.Water(), coefficients: FluidCoefficients = FluidCoefficients(),
                fin_strips: int = 8, head_strips: int = 8) -> FishModel:
-    """Builds the fish (flat, unassembled clip); ``swim.prepare`` loads the assembled state.
+    """Builds the fish (flat, unassembled clip); ``fish.assembled.assembled_fish`` loads the assembled
+    state.
 
     The ribbon is ``design.clip_options.ribbon``: the articulated chain (built with MjSpec under
     the head) or the flex rod (the clip builder's MJCF with the head put around its core).
@@ -546,7 +547,7 @@ def _dress_head(head: mujoco.MjsBody, design: FishDesign, tethered: bool) -> Non
 
 
 def _add_fin(rivet: mujoco.MjsBody, f: "FinDesign", fin_strips: int) -> None:
-    """The caudal fin on the rivet: ``fin_root`` (turned in line with the body by swim.prepare),
+    """The caudal fin on the rivet: ``fin_root`` (turned in line with the body by ``assembled_fish``),
     and ``fin``, which bends about its span-wise axis on the pseudo-rigid-body hinge ``fin_bend``."""
     fin_root = rivet.add_body(name="fin_root")
     fin = fin_root.add_body(name="fin", pos=[f.hinge_offset_m, 0, 0])

@@ -12,6 +12,7 @@ import time
 import mujoco
 
 from hcm_swim import stepping
+from hcm_swim.fish.assembled import assembled_fish
 from hcm_swim.trial import swim
 from hcm_swim.water import water_plugin
 from hcm_swim.scenario import ScenarioError
@@ -27,8 +28,8 @@ def view(scenario: TrialScenario, slow_motion: float = 1.0) -> None:
         raise ScenarioError(f"--slow-motion must be >= 1, got {slow_motion}")
     import mujoco.viewer
 
-    fish, data = swim.prepare(scenario.design, scenario.resolution, scenario.assembly, water=scenario.water,
-                              coefficients=scenario.coefficients)
+    fish, data = assembled_fish(scenario.design, scenario.resolution, scenario.assembly, water=scenario.water,
+                                coefficients=scenario.coefficients)
     drive = swim.open_loop_drive(fish, data, scenario.drive)
     fish.clip.model, data = water_plugin.fish_with_water(fish, data, scenario.terms)
     model = fish.model

@@ -170,11 +170,12 @@ def mechanism_simulated_s(result, scenario) -> float:
 
 
 def _measure_trial(scenario, overrides, settings) -> Measurement:
+    from hcm_swim.fish.assembled import assembled_fish
     from hcm_swim.trial import swim
 
     # Assemble (or load) the clip outside the clock: the cost of a trial is the trial.
-    swim.prepare(scenario.design, scenario.resolution, scenario.assembly, water=scenario.water,
-                 coefficients=scenario.coefficients)
+    assembled_fish(scenario.design, scenario.resolution, scenario.assembly, water=scenario.water,
+                   coefficients=scenario.coefficients)
     t0, c0 = time.perf_counter(), time.process_time()
     result = swim.run_trial(scenario.design, scenario.drive, scenario.settings, scenario.resolution,
                             scenario.assembly, scenario.water, scenario.coefficients, scenario.terms)
@@ -218,7 +219,8 @@ _MECHANISM_SOURCES = _RIBBON_SOURCES + ("trial/metrics.py", "trial/mechanism.py"
 _SOURCES = {
     "mechanism": _MECHANISM_SOURCES,
     "trial": _RIBBON_SOURCES + ("fish/fish_model.py", "ribbon/strip_body.py", "fish/actuators.py", "fish/pneumatics.py",
-                                "trial/swim.py", "trial/analysis.py", "scenario/trial_scenario.py"),
+                                "fish/assembled.py", "trial/swim.py", "trial/analysis.py",
+                                "scenario/trial_scenario.py"),
 }
 
 

@@ -25,10 +25,11 @@ from hcm_swim.trial import analysis
 from hcm_swim.water import fluid
 from hcm_swim import stepping
 from hcm_swim.fish.actuators import PneumaticDrive, ServoDrive
-from hcm_swim.ribbon.assembly import AssemblySettings, assemble
-from hcm_swim.ribbon.clip_model import AUTO_STEP_FRACTION, Resolution, build_clip, set_timestep
+from hcm_swim.ribbon.assembly import AssemblySettings
+from hcm_swim.ribbon.clip_model import Resolution
 from hcm_swim.errors import InputError, RunError
-from hcm_swim.fish.fish_model import FishDesign, FishModel, FluidCoefficients, PneumaticActuator, build_fish
+from hcm_swim.fish.assembled import assembled_fish
+from hcm_swim.fish.fish_model import FishDesign, FishModel, FluidCoefficients, PneumaticActuator
 
 
 @dataclasses.dataclass(frozen=True)
@@ -122,61 +123,6 @@ class TrialResult:
     trailing_edge_xy_m: np.ndarray | None = None  # the trailing edge's world position [m], n x 2
 
 
-def prepare(design: FishDesign, resolution: Resolution = Resolution(),
-            assembly: AssemblySettings = AssemblySettings(), tethered: bool = False,
-            water: fluid.Water = fluid.Water(), coefficients: FluidCoefficients = FluidCoefficients(),
-            use_cache: bool = True, mirror: bool = False) -> tuple[FishModel, mujoco.MjData]:
-    """Builds the fish and puts it in its assembled state (the clip's cached state, ``assembly.py``;
-    ``mirror`` picks the other one)."""
-    with stepping.quiet_mujoco_warnings():
-        return _prepare(design, resolution, assembly, tethered, water, coefficients, use_cache, mirror)
-
-
-def _prepare(design, resolution, assembly, tethered, water, coefficients, use_cache, mirror):
-    fish = build_fish(design, resolution, tethered=tethered, water=water, coefficients=coefficients)
-    data = mujoco.MjData(fish.model)
-    if design.prestressed:
-        clip_resolution = resolution
-        if design.clip_options.ribbon == "articulated":
-            # The clip alone is assembled in vacuum, whose stable step is smaller than in water.
-            from hcm_swim.ribbon.articulated_clip import vacuum_limit_s
-
-            vacuum = AUTO_STEP_FRACTION * vacuum_limit_s(design.geometry, design.material, resolution,
-                                                         design.clip_options)
-            step = vacuum if resolution.timestep_s is None else min(resolution.timestep_s, vacuum)
-            clip_resolution = dataclasses.replace(resolution, timestep_s=step)
-        clip = build_clip(design.geometry, design.material, clip_resolution, design.clip_options)
-        states = assemble(clip, assembly, use_cache=use_cache)
-        state = states[1] if mirror else states[0]
-        clip_data = mujoco.MjData(clip.model)
-        state.restore(clip, clip_data)
-        _transfer_state(clip.model, clip_data, fish.model, data)
-        fish.clip.set_closing(1.0)
-    mujoco.mj_forward(fish.model, data)
-    _align_fin(fish, data)
-    mujoco.mj_forward(fish.model, data)
-    if getattr(fish.clip, "ribbon", "flex") == "articulated":
-        _check_timestep_in_water(fish, data, water)
-    return fish, data
-
-
-def _check_timestep_in_water(fish: FishModel, data: mujoco.MjData, water: fluid.Water) -> None:
-    """Refuses a step the articulated fish cannot take: the chain's explicit limit with the water's
-    added mass in the mass matrix (it raises the limit ~4x over vacuum for these fish)."""
-    from hcm_swim.ribbon import articulated
-
-    scratch = mujoco.MjData(fish.model)
-    mujoco.mj_copyData(scratch, fish.model, data)
-    mujoco.mj_step1(fish.model, scratch)
-    fluid.FluidModel(fish.model, fish.panels, water, fluid.FluidTerms(), lateral_body=fish.head_id).apply(scratch)
-    mass = np.zeros((fish.model.nv, fish.model.nv))
-    mujoco.mj_fullM(fish.model, scratch, mass)
-    limit = articulated.linear_stability_limit_s(fish.model, mass=mass)
-    if fish.clip.resolution.timestep_s is None:
-        set_timestep(fish.model, fish.clip.resolution, AUTO_STEP_FRACTION * limit)
-    articulated.check_timestep(fish.model, limit, f"the articulated fish {fish.design.name} in water")
-
-
 def run_trial(design: FishDesign, drive: Drive, settings: TrialSettings = TrialSettings(),
               resolution: Resolution = Resolution(), assembly: AssemblySettings = AssemblySettings(),
               water: fluid.Water = fluid.Water(), coefficients: FluidCoefficients = FluidCoefficients(),
@@ -210,8 +156,8 @@ def run_trial(design: FishDesign, drive: Drive, settings: TrialSettings = TrialS
 def _run_trial(design, drive, settings, resolution, assembly, water, coefficients, terms, use_cache,
                progress, observers) -> TrialResult:
     t_wall = time.perf_counter()
-    fish, data = prepare(design, resolution, assembly, settings.tethered, water, coefficients, use_cache,
-                         settings.mirror)
+    fish, data = assembled_fish(design, resolution, assembly, settings.tethered, water, coefficients, use_cache,
+                                settings.mirror)
     fluid_model = fluid.FluidModel(fish.model, fish.panels, water, terms, lateral_body=fish.head_id,
                                    trailing_edge=fish.trailing_edge)
     forces = fluid_model.apply
@@ -437,49 +383,3 @@ def _snapping_side(core_ends_y_m: float) -> float:
     """The push direction that snaps the assembled clip: away from the bulge, the side its core
     ends (kinks) sit on (an unstressed body starts towards +y)."""
     return -math.copysign(1.0, core_ends_y_m) if abs(core_ends_y_m) > 1e-9 else 1.0
-
-
-def _transfer_state(src_m: mujoco.MjModel, src_d: mujoco.MjData, dst_m: mujoco.MjModel,
-                    dst_d: mujoco.MjData) -> None:
-    """Copies joint positions (matched by body name and joint order) and the rods' frames."""
-    def key(m, j):
-        body = m.jnt_bodyid[j]
-        order = list(np.flatnonzero(m.jnt_bodyid == body)).index(j)
-        return m.body(body).name, order
-
-    dst = {key(dst_m, j): j for j in range(dst_m.njnt)}
-    sizes = {mujoco.mjtJoint.mjJNT_FREE: 7, mujoco.mjtJoint.mjJNT_BALL: 4}
-    for j in range(src_m.njnt):
-        n = sizes.get(src_m.jnt_type[j], 1)
-        if key(src_m, j) not in dst:
-            # The clip's core hinge: held at zero by its drive in the clip, absent in the fish.
-            value = src_d.qpos[src_m.jnt_qposadr[j]:src_m.jnt_qposadr[j] + n]
-            if np.max(np.abs(value - src_m.qpos0[src_m.jnt_qposadr[j]:src_m.jnt_qposadr[j] + n])) > 1e-6:
-                raise RuntimeError(f"joint {src_m.joint(j).name!r} of the clip has no place in the fish")
-            continue
-        k = dst[key(src_m, j)]
-        dst_d.qpos[dst_m.jnt_qposadr[k]:dst_m.jnt_qposadr[k] + n] = src_d.qpos[src_m.jnt_qposadr[j]:src_m.jnt_qposadr[j] + n]
-    plastic = mujoco.mjtState.mjSTATE_PLASTIC
-    buf = np.empty(mujoco.mj_stateSize(src_m, plastic))
-    if buf.size != mujoco.mj_stateSize(dst_m, plastic):
-        raise RuntimeError("clip and fish rods differ; cannot transfer the assembled state")
-    mujoco.mj_getState(src_m, src_d, buf, plastic)
-    mujoco.mj_setState(dst_m, dst_d, buf, plastic)
-
-
-def _align_fin(fish: FishModel, data: mujoco.MjData) -> None:
-    """Turns the fin (in its rivet's frame) so that it continues the clip's mean tip tangent in
-    the head's vertical plane through it: the rivet holds the fin in line with the body."""
-    m = fish.model
-    tangent = np.mean(list(fish.clip.tip_tangents(data).values()), axis=0)
-    x = tangent / np.linalg.norm(tangent)
-    up = np.array([0.0, 0.0, 1.0])
-    z = up - (up @ x) * x
-    z /= np.linalg.norm(z)
-    desired = np.column_stack([x, np.cross(z, x), z])
-    rivet = m.body(fish.clip.rivet_body).id
-    r_rivet = data.xmat[rivet].reshape(3, 3)
-    rel = r_rivet.T @ desired
-    quat = np.empty(4)
-    mujoco.mju_mat2Quat(quat, rel.ravel())
-    m.body_quat[m.body("fin_root").id] = quat

@@ -15,7 +15,7 @@ and writes an instance's configuration from the inputs ``FluidModel`` takes:
                            fish.trailing_edge)
     model = spec.compile()
 
-or, for a fish prepared by ``swim.prepare``: ``model, data = water_plugin.fish_with_water(fish, data)``.
+or, for a fish prepared by ``fish.assembled.assembled_fish``: ``model, data = water_plugin.fish_with_water(fish, data)``.
 
 The instance's config attributes (MJCF ``<extension><plugin plugin="hcm.water"><instance>``):
 ``density`` [kg/m^3], ``viscosity`` [m^2/s]; the switches of ``fluid.FluidTerms`` (``drag``,
@@ -251,7 +251,7 @@ def with_water(model: mujoco.MjModel, data: mujoco.MjData, spec: mujoco.MjSpec, 
 
 def fish_with_water(fish, data: mujoco.MjData, terms: fluid.FluidTerms = fluid.FluidTerms()
                     ) -> tuple[mujoco.MjModel, mujoco.MjData]:
-    """A fish from ``swim.prepare`` (its ``FishModel`` and assembled ``data``) as a model that swims
+    """A fish from ``fish.assembled.assembled_fish`` (its ``FishModel`` and assembled ``data``) as a model that swims
     under a plain ``mj_step``: its panels, water and trailing edge in an ``hcm.water`` instance."""
     return with_water(fish.model, data, fish.clip.spec, fish.panels, fish.water, terms, fish.head_id,
                       fish.trailing_edge)
