@@ -8,7 +8,7 @@ from the repository root:
 
     .venv/bin/python examples/sensitivity_study.py --out sensitivity.json --update-docs
 
-(~65 trials, ~20 minutes on a 2-core machine; the rows with a free head, heave, pitch and
+(~87 trials, 10-20 minutes on a 2-core machine; the rows with a free head, heave, pitch and
 roll, are those of docs/swimming.md's "Heave, pitch and roll"). ``--update-docs`` rewrites the generated
 "sensitivity" block of docs/swimming.md (hcm_swim/outputs/doc_tables.py); tests/test_doc_tables.py
 checks that block's baseline row against the model as it is.

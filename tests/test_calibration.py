@@ -25,7 +25,7 @@ def test_the_calibrated_reference_fish_reproduces_its_data():
     # One reference-fish trial (~6 s) at the fitted constants gives the record's figures to 1e-4
     # (the fish files round the constants to 6 digits); and these stay within 10 % of the data,
     # the read-off accuracy of the paper's plot and of "similar" (the stored residuals say how
-    # close: the loss c sits against its stability bound, docs/swimming.md).
+    # close: the amplitude saturates near 36 deg at every C and c tried, docs/swimming.md).
     record = calibration.load_calibration()
     values = {f"actuator.{k}": v for k, v in record["fitted"].items()}
     out = calibration.evaluate(values)

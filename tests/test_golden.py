@@ -14,7 +14,8 @@ from hcm_swim.study import bench, convergence
 
 # (scenario, output) -> why the defaults miss the band (measured by `hcm-swim bench`, BENCHMARKS.md).
 # On the articulated ribbon the steel clip, the pneumatic body and the three fish are inside the
-# band at their defaults (the HCM fish since its actuators' loss: it settles, -1.5 %). The plastic clip's and the servo body's snaps are not
+# band at their defaults (the HCM fish since its actuators' loss: it settles, -1.5 %). The
+# plastic clip's and the servo body's snaps are not
 # converged in their element counts (the snap depends on how finely the short core is cut: the
 # plastic clip's tip snap is 7.78 / 8.20 / 8.31 / 8.40 ms at 28 / 42 / 56 / 84 elements; the servo
 # body's 1.87 ms at 36, 1.71 at 72).
