@@ -265,7 +265,8 @@ def make_physics(scenario: TrialScenario, use_cache: bool = True) -> FishPhysics
     plugin)."""
     with stepping.quiet_mujoco_warnings():
         fish, data = assembled_fish(scenario.design, scenario.resolution, scenario.assembly,
-                                    scenario.settings.tethered, scenario.water, scenario.coefficients, use_cache, scenario.settings.mirror)
+                                    scenario.settings.tethered, scenario.water, scenario.coefficients, use_cache,
+                                    scenario.settings.mirror)
         model, data = water_plugin.fish_with_water(fish, data, scenario.terms)
     state = np.empty(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_INTEGRATION))
     mujoco.mj_getState(model, data, state, mujoco.mjtState.mjSTATE_INTEGRATION)

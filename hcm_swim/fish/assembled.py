@@ -26,9 +26,9 @@ from hcm_swim.water import fluid
 
 
 def assembled_fish(design: FishDesign, resolution: Resolution = Resolution(),
-            assembly: AssemblySettings = AssemblySettings(), tethered: bool = False,
-            water: fluid.Water = fluid.Water(), coefficients: FluidCoefficients = FluidCoefficients(),
-            use_cache: bool = True, mirror: bool = False) -> tuple[FishModel, mujoco.MjData]:
+                   assembly: AssemblySettings = AssemblySettings(), tethered: bool = False,
+                   water: fluid.Water = fluid.Water(), coefficients: FluidCoefficients = FluidCoefficients(),
+                   use_cache: bool = True, mirror: bool = False) -> tuple[FishModel, mujoco.MjData]:
     """The fish as a trial starts it: built (``build_fish``, the clip flat) and put in its
     assembled state, the clip's (ribbon/assembly.py, cached; ``mirror`` picks the other side), with
     the fin turned in line with the clip's tip and the step checked in water. Returns the fish and

@@ -63,7 +63,8 @@ _FISH_SECTIONS: dict[str, dict[str, Any]] = {
                  "bending_stiffness_n_m2": float,
                  "fill_time_s": float, "vent_time_s": float, "flow_model": str,
                  "sonic_conductance_l_s_bar": float, "critical_pressure_ratio": float,
-                 "chamber_volume_cm3": float, "polytropic_index": float, "damping_n_s_m": float, "moving_mass_g": float, "horn_radius_mm": float,
+                 "chamber_volume_cm3": float, "polytropic_index": float, "damping_n_s_m": float,
+                 "moving_mass_g": float, "horn_radius_mm": float,
                  "stall_torque_n_m": float, "speed_deg_s": float, "position_tolerance_deg": float, "servo_model": str},
 }
 _TRIAL_SECTIONS: dict[str, dict[str, Any]] = {

@@ -15,7 +15,8 @@ and writes an instance's configuration from the inputs ``FluidModel`` takes:
                            fish.trailing_edge)
     model = spec.compile()
 
-or, for a fish prepared by ``fish.assembled.assembled_fish``: ``model, data = water_plugin.fish_with_water(fish, data)``.
+or, for a fish from ``fish.assembled.assembled_fish``:
+``model, data = water_plugin.fish_with_water(fish, data)``.
 
 The instance's config attributes (MJCF ``<extension><plugin plugin="hcm.water"><instance>``):
 ``density`` [kg/m^3], ``viscosity`` [m^2/s]; the switches of ``fluid.FluidTerms`` (``drag``,
