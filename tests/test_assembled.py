@@ -9,7 +9,6 @@ import pytest
 from hcm_swim.fish import assembled
 from hcm_swim.fish.assembled import assembled_fish
 from hcm_swim.ribbon.assembly import assemble
-from hcm_swim.ribbon.clip_model import build_clip
 from hcm_swim.scenario.trial_scenario import load_trial_scenario
 
 
@@ -19,15 +18,8 @@ def hcm():
 
 
 def _clip_alone(s, mirror=False):
-    """The clip as assembled alone, at the step assembled_fish assembles it."""
-    from hcm_swim.ribbon.articulated_clip import vacuum_limit_s
-    from hcm_swim.ribbon.clip_model import AUTO_STEP_FRACTION
-    import dataclasses
-
-    d = s.design
-    step = min(s.resolution.timestep_s, AUTO_STEP_FRACTION * vacuum_limit_s(d.geometry, d.material, s.resolution,
-                                                                             d.clip_options))
-    clip = build_clip(d.geometry, d.material, dataclasses.replace(s.resolution, timestep_s=step), d.clip_options)
+    """The clip as assembled alone, from the cache the fish reads."""
+    clip = assembled.clip_for_assembly(s.design, s.resolution)
     state = assemble(clip, s.assembly)[1 if mirror else 0]
     data = mujoco.MjData(clip.model)
     state.restore(clip, data)

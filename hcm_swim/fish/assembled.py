@@ -41,16 +41,7 @@ def _assembled_fish(design, resolution, assembly, tethered, water, coefficients,
     fish = build_fish(design, resolution, tethered=tethered, water=water, coefficients=coefficients)
     data = mujoco.MjData(fish.model)
     if design.prestressed:
-        clip_resolution = resolution
-        if design.clip_options.ribbon == "articulated":
-            # The clip alone is assembled in vacuum, whose stable step is smaller than in water.
-            from hcm_swim.ribbon.articulated_clip import vacuum_limit_s
-
-            vacuum = AUTO_STEP_FRACTION * vacuum_limit_s(design.geometry, design.material, resolution,
-                                                         design.clip_options)
-            step = vacuum if resolution.timestep_s is None else min(resolution.timestep_s, vacuum)
-            clip_resolution = dataclasses.replace(resolution, timestep_s=step)
-        clip = build_clip(design.geometry, design.material, clip_resolution, design.clip_options)
+        clip = clip_for_assembly(design, resolution)
         states = assemble(clip, assembly, use_cache=use_cache)
         state = states[1] if mirror else states[0]
         clip_data = mujoco.MjData(clip.model)
@@ -63,6 +54,20 @@ def _assembled_fish(design, resolution, assembly, tethered, water, coefficients,
     if getattr(fish.clip, "ribbon", "flex") == "articulated":
         _check_timestep_in_water(fish, data, water)
     return fish, data
+
+
+def clip_for_assembly(design: FishDesign, resolution: Resolution):
+    """The fish's clip alone, as it is assembled before it is mounted: in vacuum, whose stable step
+    on the articulated ribbon is smaller than in water (the step is capped there)."""
+    clip_resolution = resolution
+    if design.clip_options.ribbon == "articulated":
+        from hcm_swim.ribbon.articulated_clip import vacuum_limit_s
+
+        vacuum = AUTO_STEP_FRACTION * vacuum_limit_s(design.geometry, design.material, resolution,
+                                                     design.clip_options)
+        step = vacuum if resolution.timestep_s is None else min(resolution.timestep_s, vacuum)
+        clip_resolution = dataclasses.replace(resolution, timestep_s=step)
+    return build_clip(design.geometry, design.material, clip_resolution, design.clip_options)
 
 
 def _check_timestep_in_water(fish: FishModel, data: mujoco.MjData, water: fluid.Water) -> None:

@@ -176,6 +176,17 @@ class PneumaticActuator:
     damping_n_s_m: float = 0.0
     moving_mass_kg: float = 0.0
 
+    def __post_init__(self) -> None:
+        for key, value in (("damping_n_s_m", self.damping_n_s_m), ("moving_mass_g", self.moving_mass_kg * 1e3)):
+            if not (math.isfinite(value) and value >= 0):
+                raise InputError(f"actuator.{key} must be a finite number >= 0, got {value}")
+        if self.damping_n_s_m > 0 and not self.moving_mass_kg > 0:
+            # The loss is joint damping on the core ends' sliders (implicit in MuJoCo's Euler); on
+            # their 1 mg alone the step's constraint solve and the damped update disagree and the
+            # chain diverges (measured): the pair's moving mass must be there.
+            raise InputError("actuator.damping_n_s_m > 0 needs actuator.moving_mass_g > 0 (the mass that moves "
+                             "with the pushed point, on which the loss acts)")
+
     @property
     def stiffness_n_m(self) -> float:
         """Lateral stiffness k_a at the pushed point [N/m]."""

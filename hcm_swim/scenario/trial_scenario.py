@@ -181,20 +181,14 @@ def load_trial_scenario(scenario: str | pathlib.Path, overrides: list[str] | tup
                 f"tail-beat period ({period * 1e3:.0f} ms); hint: trial.record_every <= "
                 f"{max(1, int(period / 50 / resolution.timestep_s))}")
         a = design.actuator
-        if isinstance(a, PneumaticActuator) and a.damping_n_s_m > 0 and not a.moving_mass_kg > 0:
-            # The loss is joint damping on the core ends' sliders (implicit in MuJoCo's Euler); on
-            # their 1 mg alone the step's constraint solve and the damped update disagree and the
-            # chain diverges (measured): the pair's moving mass must be there.
-            raise ScenarioError("actuator.damping_n_s_m > 0 needs actuator.moving_mass_g > 0 (the mass that moves "
-                                "with the pushed point, on which the loss acts)")
         if isinstance(a, PneumaticActuator) and a.damping_n_s_m > 0 and design.clip_options.ribbon == "flex":
             # On the flex ribbon the core ends' sliders are the flex's vertex bodies, and MuJoCo
             # (4.2 and later) refuses joint damping on those ("use flex elasticity or edge damping
             # instead"); refused on every release, so that a flex fish runs the same everywhere.
             raise ScenarioError("actuator.damping_n_s_m > 0 needs clip.ribbon = 'articulated': the loss is joint "
                                 "damping on the core ends, which on the flex ribbon are flex vertex bodies, where "
-                                "MuJoCo 4.2 and later allow none (hint: --set actuator.damping_n_s_m=0 runs the flex fish without "
-                                "the actuators' loss)")
+                                "MuJoCo 4.2 and later allow none (hint: --set actuator.damping_n_s_m=0 runs the "
+                                "flex fish without the actuators' loss)")
         if resolution.timestep_s is not None:
             check_step_count(settings.duration_s / resolution.timestep_s, "trial.duration_s / sim.timestep_s",
                              "a shorter --duration or a larger sim.timestep_s")
@@ -295,9 +289,6 @@ def _pneumatic(act_t: dict[str, Any]) -> PneumaticActuator:
     geometry = (act_t["chamber_area_mm2"] * 1e-6, act_t["lever_mm"] * 1e-3, act_t["length_mm"] * 1e-3,
                 act_t["bending_stiffness_n_m2"])
     damping, moving_kg = act_t.get("damping_n_s_m", 0.0), act_t.get("moving_mass_g", 0.0) * 1e-3
-    for key, value in (("damping_n_s_m", damping), ("moving_mass_g", moving_kg)):
-        if not (math.isfinite(value) and value >= 0):
-            raise ScenarioError(f"actuator.{key} must be a finite number >= 0, got {act_t[key]}")
     # A fish file may carry both models' constants (the shipped ones do, so that either runs
     # with --set actuator.flow_model=...); flow_model picks the one used.
     if model == "first_order":
